@@ -1,0 +1,1 @@
+# Google Benchmark programs, one per module (bt_tick_bench, sim_bench, db_bench).

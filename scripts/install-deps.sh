@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages c2f builds against (DESIGN.md §3) when they are missing.
+# Idempotent and non-interactive: it runs `apt-get update` only when something must be installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev       # geometry
+  libopencv-dev       # rendering, vision, ml, video
+  libode-dev          # physics (double precision)
+  libsqlite3-dev sqlite3  # trial database (sqlite3 CLI for users' queries)
+  libtinyxml2-dev     # tree, scene and catalogue XML
+  libcli11-dev        # command line
+  libfmt-dev          # formatting
+  nlohmann-json3-dev  # --json output
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev    # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: missing: ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    SUDO=sudo
+  else
+    echo "install-deps: these packages must be installed, which needs root." >&2
+    echo "  run as root:  apt-get install -y ${missing[*]}" >&2
+    exit 2
+  fi
+else
+  SUDO=
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "install-deps: installed ${#missing[@]} packages"
