@@ -37,8 +37,21 @@ struct CameraCalibration {
   Eigen::Isometry3d X_FlangeCamera = Eigen::Isometry3d::Identity();
 };
 
-/// The tactile sensor's mounting: the dome's centre in the flange frame, its radius, and the
-/// direction it points (the flange's +x axis, i.e. along the heading r).
+/// The tactile sensor's mounting and image convention, shared by every backend and estimator.
+///
+/// Sensor frame S: origin at the dome's centre, x_S along the end effector's heading r (out of
+/// the dome toward the object), z_S up (table z), y_S = z_S x x_S (to the left). The dome is the
+/// front half of a sphere of radius R about the origin; its tip is at (R, 0, 0).
+///
+/// Image: square, N x N (64 by default). Row 0 is z_S = +R, the last row z_S = -R; column 0 is
+/// y_S = +R, the last column y_S = -R (the dome seen from behind, looking along +x_S). A pixel
+/// holds the indentation delta(y, z) = max(0, sqrt(R^2 - y^2 - z^2) - x_surface(y, z)): how far
+/// the object's surface reaches into the undeformed dome along -x_S at that point, as
+/// round(255 * min(delta / depth_full_scale_m, 1)).
+///
+/// Contact pose read from it: contact depth = max delta (along x_S); surface angle alpha = the
+/// rotation about z_S from x_S to the surface's inward normal (into the object). A face square
+/// to the sensor has alpha = 0; its deepest point sits at y_S = R sin(alpha).
 struct TactileCalibration {
   Eigen::Vector3d p_FlangeDomeCentre_m = Eigen::Vector3d::Zero();
   double dome_radius_m = 0.02;
