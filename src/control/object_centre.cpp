@@ -1,0 +1,27 @@
+#include "control/object_centre.hpp"
+
+#include <cmath>
+
+namespace c2f::control {
+
+namespace {
+Eigen::Vector2d inward_normal(const geometry::Pose2& X_TableSensor, double contact_angle_rad) {
+  const double a = X_TableSensor.theta_rad + contact_angle_rad;
+  return {std::cos(a), std::sin(a)};
+}
+}  // namespace
+
+Eigen::Vector2d estimate_contact_point(const geometry::Pose2& X_TableSensor, double dome_radius_m,
+                                       double contact_depth_m, double contact_angle_rad) {
+  const double face_distance_m = dome_radius_m - contact_depth_m * std::cos(contact_angle_rad);
+  return X_TableSensor.position() + face_distance_m * inward_normal(X_TableSensor, contact_angle_rad);
+}
+
+Eigen::Vector2d estimate_object_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
+                                       double contact_depth_m, double contact_angle_rad,
+                                       double half_extent_m) {
+  return estimate_contact_point(X_TableSensor, dome_radius_m, contact_depth_m, contact_angle_rad) +
+         half_extent_m * inward_normal(X_TableSensor, contact_angle_rad);
+}
+
+}  // namespace c2f::control

@@ -1,0 +1,25 @@
+#pragma once
+// The pushed object's centre from proprioception and vision: the sensor pose, the tactile
+// contact pose and the object's extent measured by the camera. Never ground truth.
+#include <Eigen/Core>
+
+#include "geometry/pose.hpp"
+
+namespace c2f::control {
+
+/// The object's centre in the table frame (m), assuming the sensor touches a flat face whose
+/// inward normal is at `contact_angle_rad` from x_S (robot/robot.hpp's alpha) and that the centre
+/// lies `half_extent_m` (half the object's size across that face, from vision) behind the face
+/// along that normal. `contact_depth_m` is the indentation along x_S (the tactile convention).
+/// With a dome of radius R the face's nearest point to the dome centre is at distance
+/// R - depth cos(alpha), so the centre is at p_S + (R - depth cos(alpha) + half_extent) n.
+Eigen::Vector2d estimate_object_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
+                                       double contact_depth_m, double contact_angle_rad,
+                                       double half_extent_m);
+
+/// The contact point on the object's surface in the table frame (the foot of the dome centre on
+/// the face), same assumptions.
+Eigen::Vector2d estimate_contact_point(const geometry::Pose2& X_TableSensor, double dome_radius_m,
+                                       double contact_depth_m, double contact_angle_rad);
+
+}  // namespace c2f::control

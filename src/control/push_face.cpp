@@ -1,0 +1,84 @@
+#include "control/push_face.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/sensor_move.hpp"
+#include "geometry/angles.hpp"
+#include "geometry/units.hpp"
+
+namespace c2f::control {
+
+using geometry::kPi;
+
+double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
+                                  const Eigen::Vector2d& p_target) {
+  const Eigen::Vector2d d = p_target - p_objectCentre;
+  if (std::abs(d.x()) >= std::abs(d.y())) return d.x() >= 0 ? 0.0 : kPi;
+  return d.y() >= 0 ? kPi / 2 : -kPi / 2;
+}
+
+PushFace choose_push_face(const geometry::Pose2& object, const Eigen::Vector2d& size_m,
+                          double push_direction_rad) {
+  if (!(size_m.x() > 0) || !(size_m.y() > 0)) {
+    throw std::invalid_argument("choose_push_face: object size must be positive");
+  }
+  const Eigen::Vector2d push{std::cos(push_direction_rad), std::sin(push_direction_rad)};
+  PushFace best;
+  double best_score = -2;
+  for (int k = 0; k < 4; ++k) {
+    const double normal_rad = geometry::wrap_angle(object.theta_rad + k * kPi / 2);
+    const Eigen::Vector2d normal{std::cos(normal_rad), std::sin(normal_rad)};
+    const double score = -normal.dot(push);
+    if (score > best_score + 1e-12) {
+      best_score = score;
+      best.index = k;
+      best.outward_normal_rad = normal_rad;
+      best.half_extent_m = (k % 2 == 0 ? size_m.x() : size_m.y()) / 2;
+      best.half_width_m = (k % 2 == 0 ? size_m.y() : size_m.x()) / 2;
+      best.centre_m = object.position() + best.half_extent_m * normal;
+    }
+  }
+  return best;
+}
+
+PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
+                   const Eigen::Vector2d& size_m, double push_direction_rad,
+                   const PushPlanParams& params) {
+  PushPlan plan;
+  plan.face = choose_push_face(object, size_m, push_direction_rad);
+  // Into the face, expressed near the current wrist angle.
+  const double into_face = plan.face.outward_normal_rad + kPi;
+  plan.heading_rad =
+      X_TableFlange_now.r_rad + geometry::wrap_angle(into_face - X_TableFlange_now.r_rad);
+  const Eigen::Vector2d heading{std::cos(plan.heading_rad), std::sin(plan.heading_rad)};
+  const Eigen::Vector2d p_FS = params.p_FlangeSensor_m.head<2>();
+  const double flange_z = params.sensor_height_m - params.p_FlangeSensor_m.z();
+
+  auto flange_at = [&](double gap_m) {
+    const Eigen::Vector2d dome = plan.face.centre_m - (params.dome_radius_m + gap_m) * heading;
+    geometry::Pose4 pose = flange_for_sensor({dome.x(), dome.y(), plan.heading_rad}, p_FS, flange_z);
+    pose.r_rad = plan.heading_rad;
+    return pose;
+  };
+  plan.contact_pose = flange_at(0);
+  plan.pre_contact_pose = flange_at(params.standoff_m);
+
+  const double travel_z = std::max(params.safe_height_m, X_TableFlange_now.z_m);
+  geometry::Pose4 rise = X_TableFlange_now;
+  rise.z_m = travel_z;
+  geometry::Pose4 travel = plan.pre_contact_pose;
+  travel.z_m = travel_z;
+  plan.waypoints = {rise, travel, plan.pre_contact_pose};
+  return plan;
+}
+
+PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
+                           const Eigen::Vector2d& size_m, const Eigen::Vector2d& p_target,
+                           const PushPlanParams& params) {
+  return plan_push(X_TableFlange_now, object, size_m,
+                   initial_push_direction_rad(object.position(), p_target), params);
+}
+
+}  // namespace c2f::control

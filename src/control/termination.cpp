@@ -1,0 +1,38 @@
+#include "control/termination.hpp"
+
+#include <cmath>
+
+namespace c2f::control {
+
+bool stage1_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
+                 double radius_m) {
+  return (p_objectCentre - p_target).norm() <= radius_m;
+}
+
+double signed_distance_to_target_line(const Eigen::Vector2d& p, const geometry::Pose2& target) {
+  const Eigen::Vector2d normal{-std::sin(target.theta_rad), std::cos(target.theta_rad)};
+  return normal.dot(p - target.position());
+}
+
+bool stage2_done(double previous_signed_distance_m, double signed_distance_m, double tolerance_m) {
+  if (std::abs(signed_distance_m) <= tolerance_m) return true;
+  return (previous_signed_distance_m > 0) != (signed_distance_m > 0);
+}
+
+double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre,
+                                 const Eigen::Vector2d& p_target, double push_direction_rad) {
+  const Eigen::Vector2d direction{std::cos(push_direction_rad), std::sin(push_direction_rad)};
+  return direction.dot(p_target - p_objectCentre);
+}
+
+bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
+                 double push_direction_rad, double tolerance_m) {
+  return remaining_along_push_line(p_objectCentre, p_target, push_direction_rad) <= tolerance_m;
+}
+
+bool single_stage_done(const Eigen::Vector2d& p_endEffector, const Eigen::Vector2d& p_target,
+                       double tolerance_m) {
+  return (p_endEffector - p_target).norm() <= tolerance_m;
+}
+
+}  // namespace c2f::control

@@ -1,0 +1,41 @@
+#include "control/target_alignment.hpp"
+
+#include <gtest/gtest.h>
+
+#include "geometry/units.hpp"
+
+using namespace c2f::control;
+using c2f::geometry::deg_to_rad;
+using c2f::geometry::kPi;
+
+TEST(TargetAlignment, BearingToPointInSensorFrame) {
+  EXPECT_NEAR(bearing_to_point_rad({0, 0, 0}, {1, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(bearing_to_point_rad({0, 0, 0}, {1, 1}), kPi / 4, 1e-12);
+  EXPECT_NEAR(bearing_to_point_rad({1, 1, kPi / 2}, {0, 1}), kPi / 2, 1e-12);
+  EXPECT_NEAR(bearing_to_point_rad({0, 0, deg_to_rad(170)}, {-1, -0.2}),
+              deg_to_rad(180 + 11.3099 - 170) , 1e-5);
+}
+
+TEST(TargetAlignment, BearingOfDirectionWraps) {
+  EXPECT_NEAR(bearing_of_direction_rad({0, 0, deg_to_rad(170)}, deg_to_rad(-170)), deg_to_rad(20),
+              1e-12);
+}
+
+TEST(TargetAlignment, Stage2DirectionPointsAtTheTargetLine) {
+  // Target orientation along x: the line is y = 0.5. From below, push +y; from above, -y.
+  const c2f::geometry::Pose2 target{1.0, 0.5, 0.0};
+  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.3}, target), kPi / 2, 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({1.3, 0.9}, target), -kPi / 2, 1e-12);
+  const c2f::geometry::Pose2 diagonal{0, 0, kPi / 4};
+  EXPECT_NEAR(stage2_push_direction_rad({1, 0}, diagonal), 3 * kPi / 4, 1e-12);
+}
+
+TEST(TargetAlignment, TargetLeftMovesRight) {
+  TargetAlignment align({.kp = 0.01});
+  EXPECT_NEAR(align.update(0.2, 0.0, 1.0), -0.002, 1e-12);
+  align.reset();
+  EXPECT_GT(align.update(-0.2, 0.0, 1.0), 0.0);
+  align.reset();
+  // Error is wrapped: bearing 179° against reference -179° is a -2° error.
+  EXPECT_NEAR(align.update(deg_to_rad(179), deg_to_rad(-179), 1.0), 0.01 * deg_to_rad(2), 1e-12);
+}
