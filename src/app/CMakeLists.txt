@@ -1,0 +1,15 @@
+# The c2f command line. One source per subcommand (cmd_<name>.cpp); add yours on its own line.
+add_executable(c2f
+  main.cpp
+  registry.cpp
+  cmd_version.cpp
+)
+set_target_properties(c2f PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(c2f PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(c2f PRIVATE C2F_VERSION="${PROJECT_VERSION}")
+target_link_libraries(c2f PRIVATE
+  c2f_bt
+  CLI11::CLI11
+  fmt::fmt
+  nlohmann_json::nlohmann_json
+)

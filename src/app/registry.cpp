@@ -1,0 +1,9 @@
+#include "app/registry.hpp"
+
+namespace c2f::app {
+
+void register_all_commands(CLI::App& app, CommandContext& context) {
+  add_version_command(app, context);
+}
+
+}  // namespace c2f::app
