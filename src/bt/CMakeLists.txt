@@ -1,0 +1,2 @@
+# The behaviour-tree engine (DESIGN.md §4). Knows nothing of robots.
+add_subdirectory(script)

@@ -1,0 +1,18 @@
+#pragma once
+// The behaviour-tree engine's public API in one include.
+#include "bt/action_node.hpp"
+#include "bt/blackboard.hpp"
+#include "bt/clock.hpp"
+#include "bt/console_logger.hpp"
+#include "bt/control_node.hpp"
+#include "bt/decorator_node.hpp"
+#include "bt/enum_registry.hpp"
+#include "bt/factory.hpp"
+#include "bt/load_error.hpp"
+#include "bt/node_status.hpp"
+#include "bt/ports.hpp"
+#include "bt/string_converter.hpp"
+#include "bt/transition.hpp"
+#include "bt/tree.hpp"
+#include "bt/tree_node.hpp"
+#include "bt/type_info.hpp"

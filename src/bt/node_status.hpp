@@ -1,0 +1,27 @@
+#pragma once
+// The status a behaviour-tree node reports (BehaviorTree.CPP 4.x NodeStatus).
+#include <optional>
+#include <string_view>
+
+namespace c2f::bt {
+
+/// IDLE: not started or reset. RUNNING: ticked and not finished. SUCCESS / FAILURE: finished.
+/// SKIPPED: returned by a tick whose precondition (`_skipIf`, `_while`) skipped the node; a node
+/// never *keeps* SKIPPED as its status (it stays IDLE), it only reports it to its parent.
+enum class NodeStatus { kIdle, kRunning, kSuccess, kFailure, kSkipped };
+
+/// "IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED".
+std::string_view to_string(NodeStatus status);
+
+/// Parses the names above (exact, upper case). nullopt for anything else.
+std::optional<NodeStatus> parse_node_status(std::string_view text);
+
+/// SUCCESS or FAILURE.
+constexpr bool is_completed(NodeStatus s) {
+  return s == NodeStatus::kSuccess || s == NodeStatus::kFailure;
+}
+
+/// Neither IDLE nor SKIPPED.
+constexpr bool is_active(NodeStatus s) { return s != NodeStatus::kIdle && s != NodeStatus::kSkipped; }
+
+}  // namespace c2f::bt

@@ -1,0 +1,63 @@
+#pragma once
+// An instantiated tree: owns its nodes, blackboards and context (clock, observers).
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bt/blackboard.hpp"
+#include "bt/clock.hpp"
+#include "bt/node_status.hpp"
+#include "bt/transition.hpp"
+#include "bt/tree_context.hpp"
+#include "bt/tree_node.hpp"
+
+namespace c2f::bt {
+
+class Tree {
+ public:
+  Tree(Tree&&) noexcept;
+  Tree& operator=(Tree&&) noexcept;
+  ~Tree();
+
+  /// BT.CPP tickExactlyOnce: ticks the root once; when the root completes (SUCCESS/FAILURE)
+  /// it is reset to IDLE (an observable transition) before returning. Returns the root's
+  /// status of that tick (RUNNING, SUCCESS, FAILURE or SKIPPED).
+  NodeStatus tick_once();
+  /// Halts the root if it is RUNNING (which halts everything below), then resets it to IDLE.
+  void halt();
+
+  Blackboard::Ptr root_blackboard() const { return root_blackboard_; }
+  void add_observer(std::shared_ptr<TransitionObserver> observer) { context_->add_observer(std::move(observer)); }
+  void remove_observer(const TransitionObserver* observer) { context_->remove_observer(observer); }
+
+  const Clock& clock() const { return context_->clock(); }
+  std::shared_ptr<Clock> clock_ptr() const { return context_->clock_ptr(); }
+  /// Precondition: clock != nullptr. Use between ticks only.
+  void set_clock(std::shared_ptr<Clock> clock) { context_->set_clock(std::move(clock)); }
+
+  TreeNode& root_node() const { return *root_; }
+  /// Every node, in uid order (depth-first, parents before children).
+  const std::vector<TreeNode*>& nodes() const { return node_list_; }
+  /// The node with that full path, nullptr if none.
+  TreeNode* find_node(std::string_view path) const;
+  /// ID of the BehaviorTree that is the root.
+  const std::string& main_tree_id() const { return main_tree_id_; }
+  /// The file (or source name) the tree was loaded from.
+  const std::string& source() const { return source_; }
+
+ private:
+  friend class TreeBuilder;
+  Tree();
+
+  std::unique_ptr<TreeContext> context_;
+  std::vector<std::unique_ptr<TreeNode>> owned_nodes_;
+  std::vector<TreeNode*> node_list_;
+  std::vector<Blackboard::Ptr> blackboards_;  ///< root first, then one per SubTree instance
+  Blackboard::Ptr root_blackboard_;
+  TreeNode* root_ = nullptr;
+  std::string main_tree_id_;
+  std::string source_;
+};
+
+}  // namespace c2f::bt
