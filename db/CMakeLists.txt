@@ -1,0 +1,28 @@
+# c2f_db: the trial database (DESIGN.md §9). schema.sql is embedded at configure time, so the
+# binaries do not read the source tree.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql C2F_SCHEMA_SQL)
+configure_file(schema_sql.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/db/schema_sql.hpp @ONLY)
+
+add_library(c2f_db
+  database.cpp
+  statement.cpp
+  migrations.cpp
+  trial_logger.cpp
+  queries.cpp
+  stats.cpp
+  tables.cpp
+  export.cpp
+  plot_trial.cpp
+  timeline.cpp)
+target_include_directories(c2f_db PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(c2f_db PUBLIC SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  opencv_imgcodecs PRIVATE fmt::fmt)
+
+# The adapter from the engine's observer to the logger, once the engine exists (db → bt).
+if(TARGET c2f_bt AND EXISTS ${PROJECT_SOURCE_DIR}/src/bt/transition.hpp)
+  target_sources(c2f_db PRIVATE bt_observer.cpp)
+  target_link_libraries(c2f_db PUBLIC c2f_bt)
+  target_compile_definitions(c2f_db PUBLIC C2F_DB_HAS_BT=1)
+endif()
+target_compile_definitions(c2f_db PRIVATE C2F_DB_VERSION="${PROJECT_VERSION}")

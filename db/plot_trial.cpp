@@ -1,0 +1,273 @@
+#include "db/plot_trial.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+
+namespace c2f::db {
+namespace {
+
+using Outline = std::vector<std::pair<double, double>>;
+
+const cv::Scalar kWhite(255, 255, 255);
+const cv::Scalar kBlack(0, 0, 0);
+const cv::Scalar kGridGrey(228, 228, 228);
+const cv::Scalar kPathGrey(150, 150, 150);
+const cv::Scalar kTargetColour(0, 140, 255);  // orange
+
+/// World (mm) → pixel mapping of a square view.
+struct View {
+  double x_min_mm = 0.0, y_min_mm = 0.0, scale_px_per_mm = 1.0;
+  int size_px = 600, margin_px = 30;
+  cv::Point to_pixel(double x_mm, double y_mm) const {
+    return {static_cast<int>(std::lround(margin_px + (x_mm - x_min_mm) * scale_px_per_mm)),
+            static_cast<int>(std::lround(size_px - margin_px - (y_mm - y_min_mm) * scale_px_per_mm))};
+  }
+};
+
+std::vector<std::pair<double, double>> outline_at(const Outline& outline, const PlanarPoseMm& pose) {
+  const double theta = pose.theta_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(theta), s = std::sin(theta);
+  std::vector<std::pair<double, double>> points;
+  for (const auto& [x, y] : outline) points.emplace_back(pose.x_mm + c * x - s * y, pose.y_mm + s * x + c * y);
+  return points;
+}
+
+void draw_object(cv::Mat& image, const View& view, const Outline& outline, const PlanarPoseMm& pose,
+                 const cv::Scalar& colour, int thickness) {
+  if (outline.size() < 3) {
+    cv::circle(image, view.to_pixel(pose.x_mm, pose.y_mm), 6, colour, thickness, cv::LINE_AA);
+    return;
+  }
+  std::vector<cv::Point> pixels;
+  for (const auto& [x, y] : outline_at(outline, pose)) pixels.push_back(view.to_pixel(x, y));
+  cv::polylines(image, pixels, true, colour, thickness, cv::LINE_AA);
+}
+
+void draw_cross(cv::Mat& image, cv::Point centre, const cv::Scalar& colour, int half_px) {
+  cv::line(image, centre - cv::Point(half_px, 0), centre + cv::Point(half_px, 0), colour, 1, cv::LINE_AA);
+  cv::line(image, centre - cv::Point(0, half_px), centre + cv::Point(0, half_px), colour, 1, cv::LINE_AA);
+}
+
+View fit_view(const TrialRow& trial, const std::vector<Sample>& samples, int size_px) {
+  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+  const auto extend = [&](double x, double y) {
+    x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_min = std::min(y_min, y), y_max = std::max(y_max, y);
+  };
+  const auto extend_pose = [&](const std::optional<PlanarPoseMm>& pose) {
+    if (!pose) return;
+    extend(pose->x_mm, pose->y_mm);
+    for (const auto& [x, y] : outline_at(trial.info.outline_mm, *pose)) extend(x, y);
+  };
+  extend_pose(trial.info.initial);
+  extend_pose(trial.info.target);
+  extend_pose(trial.result.final_pose);
+  for (const Sample& sample : samples) {
+    extend(sample.ee_x_mm, sample.ee_y_mm);
+    extend_pose(sample.object);
+  }
+  if (x_min > x_max) x_min = x_max = y_min = y_max = 0.0;
+  const double span = std::max({x_max - x_min, y_max - y_min, 60.0}) * 1.1;
+  View view;
+  view.size_px = size_px;
+  view.margin_px = std::max(12, size_px / 20);
+  view.scale_px_per_mm = (size_px - 2.0 * view.margin_px) / span;
+  view.x_min_mm = 0.5 * (x_min + x_max) - 0.5 * span;
+  view.y_min_mm = 0.5 * (y_min + y_max) - 0.5 * span;
+  return view;
+}
+
+void draw_grid(cv::Mat& image, const View& view, double font_scale) {
+  const double span_mm = (view.size_px - 2.0 * view.margin_px) / view.scale_px_per_mm;
+  double step_mm = 10.0;
+  for (const double candidate : {10.0, 20.0, 50.0, 100.0, 200.0, 500.0}) {
+    step_mm = candidate;
+    if (span_mm / candidate <= 8.0) break;
+  }
+  const double x_end = view.x_min_mm + span_mm, y_end = view.y_min_mm + span_mm;
+  for (double x = std::ceil(view.x_min_mm / step_mm) * step_mm; x <= x_end; x += step_mm) {
+    cv::line(image, view.to_pixel(x, view.y_min_mm), view.to_pixel(x, y_end), kGridGrey, 1);
+    cv::putText(image, fmt::format("{:.0f}", x), view.to_pixel(x, view.y_min_mm) + cv::Point(2, -3),
+                cv::FONT_HERSHEY_SIMPLEX, font_scale * 0.8, kPathGrey, 1, cv::LINE_AA);
+  }
+  for (double y = std::ceil(view.y_min_mm / step_mm) * step_mm; y <= y_end; y += step_mm) {
+    cv::line(image, view.to_pixel(view.x_min_mm, y), view.to_pixel(x_end, y), kGridGrey, 1);
+    cv::putText(image, fmt::format("{:.0f}", y), view.to_pixel(view.x_min_mm, y) + cv::Point(2, -3),
+                cv::FONT_HERSHEY_SIMPLEX, font_scale * 0.8, kPathGrey, 1, cv::LINE_AA);
+  }
+}
+
+std::string error_text(const TrialResult& result) {
+  std::string text;
+  if (result.error_x_mm && result.error_y_mm) {
+    text = fmt::format("err x {:.1f} y {:.1f} mm", *result.error_x_mm, *result.error_y_mm);
+  }
+  if (result.error_theta_deg) text += fmt::format(" theta {:.1f} deg", *result.error_theta_deg);
+  return text;
+}
+
+}  // namespace
+
+cv::Scalar stage_colour(int stage) {
+  switch (stage) {
+    case 1: return {0, 0, 230};
+    case 2: return {230, 60, 0};
+    case 3: return {0, 170, 0};
+    default: return kPathGrey;
+  }
+}
+
+cv::Mat render_trial(const TrialRow& trial, const std::vector<Sample>& samples, int size_px) {
+  size_px = std::max(size_px, 120);
+  cv::Mat image(size_px, size_px, CV_8UC3, kWhite);
+  const View view = fit_view(trial, samples, size_px);
+  const double font_scale = size_px / 1200.0;
+  draw_grid(image, view, font_scale);
+  const Outline& outline = trial.info.outline_mm;
+
+  if (trial.info.target) {
+    draw_object(image, view, outline, *trial.info.target, kTargetColour, 2);
+    draw_cross(image, view.to_pixel(trial.info.target->x_mm, trial.info.target->y_mm), kTargetColour, 8);
+  }
+  // The object along its path: an outline every ~40 px of centre travel, the centre's path.
+  std::vector<cv::Point> centre_path;
+  cv::Point last_outline(-10000, -10000);
+  for (const Sample& sample : samples) {
+    if (!sample.object) continue;
+    const cv::Point centre = view.to_pixel(sample.object->x_mm, sample.object->y_mm);
+    centre_path.push_back(centre);
+    if (cv::norm(centre - last_outline) >= size_px / 15.0) {
+      draw_object(image, view, outline, *sample.object, cv::Scalar(200, 200, 200), 1);
+      last_outline = centre;
+    }
+  }
+  if (centre_path.size() >= 2) cv::polylines(image, centre_path, false, kBlack, 1, cv::LINE_AA);
+  if (trial.info.initial) draw_object(image, view, outline, *trial.info.initial, cv::Scalar(90, 90, 90), 1);
+  if (trial.result.final_pose) {
+    draw_object(image, view, outline, *trial.result.final_pose, kBlack, 2);
+    draw_cross(image, view.to_pixel(trial.result.final_pose->x_mm, trial.result.final_pose->y_mm), kBlack, 4);
+  }
+  // The sensor's path: arrows between samples at least ~2% of the picture apart.
+  const double min_step_px = std::max(6.0, size_px / 50.0);
+  const Sample* from = nullptr;
+  for (const Sample& sample : samples) {
+    if (from == nullptr) {
+      from = &sample;
+      continue;
+    }
+    const cv::Point a = view.to_pixel(from->ee_x_mm, from->ee_y_mm);
+    const cv::Point b = view.to_pixel(sample.ee_x_mm, sample.ee_y_mm);
+    if (cv::norm(b - a) < min_step_px && sample.stage == from->stage) continue;
+    if (a != b) {
+      const double tip = std::min(0.5, 8.0 / std::max(1.0, cv::norm(b - a)));
+      cv::arrowedLine(image, a, b, stage_colour(sample.stage), std::max(1, size_px / 400), cv::LINE_AA, 0, tip);
+    }
+    from = &sample;
+  }
+
+  const int line_px = std::max(10, static_cast<int>(30 * font_scale * 1.6));
+  const std::string title = fmt::format("trial {} ({}#{}): {} {} {}", trial.id, trial.run_id,
+                                        trial.info.trial_index, trial.info.object, trial.info.method,
+                                        to_string(trial.result.status));
+  cv::putText(image, title, {6, line_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale * 1.1, kBlack, 1, cv::LINE_AA);
+  cv::putText(image, error_text(trial.result), {6, 2 * line_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale, kBlack, 1,
+              cv::LINE_AA);
+  if (samples.empty()) {
+    cv::putText(image, "no trajectory samples", {6, 3 * line_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale,
+                cv::Scalar(0, 0, 200), 1, cv::LINE_AA);
+  }
+  // Legend, bottom right.
+  int x = size_px - static_cast<int>(size_px * 0.42);
+  const int y = size_px - 6;
+  for (const auto& [stage, label] : {std::pair{1, "stage 1"}, {2, "stage 2"}, {3, "stage 3"}}) {
+    cv::line(image, {x, y - line_px / 3}, {x + line_px, y - line_px / 3}, stage_colour(stage), 2);
+    cv::putText(image, label, {x + line_px + 3, y}, cv::FONT_HERSHEY_SIMPLEX, font_scale * 0.9, kBlack, 1,
+                cv::LINE_AA);
+    x += static_cast<int>(size_px * 0.14);
+  }
+  return image;
+}
+
+cv::Mat render_grid(Database& database, std::int64_t run_id, std::optional<std::string> method, int cell_px) {
+  TrialFilter filter;
+  filter.run_id = run_id;
+  std::vector<TrialRow> trials = list_trials(database, filter);
+  if (!method) {
+    const bool has_multi = std::any_of(trials.begin(), trials.end(), [](const TrialRow& t) { return t.info.method == "multi"; });
+    if (has_multi) method = "multi";
+  }
+  if (method) {
+    std::erase_if(trials, [&](const TrialRow& t) { return t.info.method != *method; });
+  }
+  if (trials.empty()) {
+    throw DbError(fmt::format("{}: run {} has no trials{}", database.path(), run_id,
+                              method ? fmt::format(" with method '{}'", *method) : std::string{}));
+  }
+  std::sort(trials.begin(), trials.end(),
+            [](const TrialRow& a, const TrialRow& b) { return a.info.trial_index < b.info.trial_index; });
+  // Rows: objects in order of appearance. Columns: (position, orientation) keys; trials
+  // without a position index get one column per occurrence within their object.
+  std::vector<std::string> objects;
+  std::set<std::pair<int, int>> keys;
+  std::map<std::pair<std::string, std::pair<int, int>>, const TrialRow*> cells;
+  std::map<std::string, int> occurrences;
+  for (const TrialRow& trial : trials) {
+    if (std::find(objects.begin(), objects.end(), trial.info.object) == objects.end()) {
+      objects.push_back(trial.info.object);
+    }
+    const int occurrence = occurrences[trial.info.object]++;
+    const std::pair<int, int> key = trial.info.position_index
+                                        ? std::pair{*trial.info.position_index, trial.info.orientation_index.value_or(0)}
+                                        : std::pair{1000 + occurrence, 0};
+    keys.insert(key);
+    cells.try_emplace({trial.info.object, key}, &trial);
+  }
+  constexpr std::size_t kMaxColumns = 12;
+  std::vector<std::pair<int, int>> columns(keys.begin(), keys.end());
+  if (columns.size() > kMaxColumns) columns.resize(kMaxColumns);
+
+  const int label_px = cell_px / 3;
+  const int header_px = cell_px / 8;
+  cv::Mat grid(header_px + static_cast<int>(objects.size()) * cell_px,
+               label_px + static_cast<int>(columns.size()) * cell_px, CV_8UC3, kWhite);
+  const double font_scale = cell_px / 600.0;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const auto [position, orientation] = columns[c];
+    const std::string label = position >= 1000 ? fmt::format("trial {}", position - 1000 + 1)
+                                               : fmt::format("position {} orient. {}", position + 1, orientation + 1);
+    cv::putText(grid, label, {label_px + static_cast<int>(c) * cell_px + 6, header_px - 8}, cv::FONT_HERSHEY_SIMPLEX,
+                font_scale, kBlack, 1, cv::LINE_AA);
+  }
+  for (std::size_t r = 0; r < objects.size(); ++r) {
+    const int top = header_px + static_cast<int>(r) * cell_px;
+    cv::putText(grid, objects[r], {6, top + cell_px / 2}, cv::FONT_HERSHEY_SIMPLEX, font_scale * 1.2, kBlack, 1,
+                cv::LINE_AA);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto it = cells.find({objects[r], columns[c]});
+      if (it == cells.end()) continue;
+      const cv::Mat picture = render_trial(*it->second, trial_samples(database, it->second->id), cell_px);
+      picture.copyTo(grid(cv::Rect(label_px + static_cast<int>(c) * cell_px, top, cell_px, cell_px)));
+      cv::rectangle(grid, cv::Rect(label_px + static_cast<int>(c) * cell_px, top, cell_px, cell_px),
+                    cv::Scalar(180, 180, 180), 1);
+    }
+  }
+  return grid;
+}
+
+void write_image(const cv::Mat& image, const std::string& path) {
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image);
+  } catch (const cv::Exception& e) {
+    throw DbError(fmt::format("{}: cannot write the picture: {}", path, e.what()));
+  }
+  if (!written) throw DbError(fmt::format("{}: cannot write the picture (bad extension or directory?)", path));
+}
+
+}  // namespace c2f::db

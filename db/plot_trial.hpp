@@ -1,0 +1,33 @@
+#pragma once
+// Pictures of trials, as the paper's Tables IV and V: the object's outline along its path,
+// its centre's path, the sensor's path as arrows coloured by stage (red stage 1, blue stage 2,
+// green stage 3, grey outside the stages) and the target pose, seen from above (x right,
+// y up, table frame, mm).
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/database.hpp"
+#include "db/queries.hpp"
+
+namespace c2f::db {
+
+/// Draws one trial into a `size_px` square BGR image. Pure: no I/O.
+cv::Mat render_trial(const TrialRow& trial, const std::vector<Sample>& samples, int size_px = 600);
+
+/// Tiles trial pictures of run `run_id`: a row per object, a column per initial position
+/// (position_index, orientation_index), the first trial of each cell (by trial_index).
+/// `method` restricts the trials (default: "multi" if the run has any, else all). Throws
+/// DbError if the run has no matching trials.
+cv::Mat render_grid(Database& database, std::int64_t run_id, std::optional<std::string> method = std::nullopt,
+                    int cell_px = 300);
+
+/// Writes `image` to `path` (format from the extension). Throws DbError naming the path.
+void write_image(const cv::Mat& image, const std::string& path);
+
+/// The stage colours (BGR): 1 red, 2 blue, 3 green, else grey.
+cv::Scalar stage_colour(int stage);
+
+}  // namespace c2f::db

@@ -1,0 +1,66 @@
+#pragma once
+// Read-side queries of the trial database, returning plain structs (DESIGN.md §9). All throw
+// DbError on a database error; lookups of a missing id throw DbError naming the id.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/database.hpp"
+#include "db/records.hpp"
+
+namespace c2f::db {
+
+struct RunRow {
+  std::int64_t id = 0;
+  std::string command, tree_file, scene_file, backend, version, started_at;
+  std::optional<std::int64_t> seed;
+  std::optional<std::string> finished_at;
+  std::string status;
+  std::int64_t trials = 0;     ///< trials written
+  std::int64_t successes = 0;  ///< of which status = success
+};
+std::vector<RunRow> list_runs(Database& database);
+
+struct TrialFilter {
+  std::optional<std::int64_t> run_id;
+  std::optional<std::string> object;
+  std::optional<std::string> method;
+  std::optional<std::string> status;  ///< must be a TrialStatus name (else DbError)
+};
+
+struct TrialRow {
+  std::int64_t id = 0;
+  std::int64_t run_id = 0;
+  TrialInfo info;
+  TrialResult result;
+};
+/// Trials matching every given filter, by id.
+std::vector<TrialRow> list_trials(Database& database, const TrialFilter& filter = {});
+/// Throws DbError if there is no trial `trial_id`.
+TrialRow get_trial(Database& database, std::int64_t trial_id);
+
+/// One pushing stage of a trial, summarised from its samples.
+struct StageSummary {
+  int stage = 0;
+  int samples = 0;
+  double start_time_s = 0.0;
+  double end_time_s = 0.0;
+  double ee_path_mm = 0.0;      ///< distance the end effector travelled in the stage
+  double object_path_mm = 0.0;  ///< distance the object centre travelled (0 if unknown)
+};
+
+struct TrialDetail {
+  TrialRow trial;
+  std::vector<SkillEvent> skills;
+  std::vector<Localisation> localisations;
+  std::vector<StageSummary> stages;  ///< stages 1..3 that have samples, in order
+  std::int64_t transitions = 0;
+  std::int64_t samples = 0;
+};
+TrialDetail show_trial(Database& database, std::int64_t trial_id);
+
+std::vector<TransitionRow> trial_transitions(Database& database, std::int64_t trial_id);
+std::vector<Sample> trial_samples(Database& database, std::int64_t trial_id);
+
+}  // namespace c2f::db
