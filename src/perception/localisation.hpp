@@ -1,0 +1,60 @@
+#pragma once
+// From a blob in the eye-in-hand image to the object's pose and size in the table frame.
+//
+// The top plane: pixels are back-projected onto the horizontal plane z = top_height_m (table
+// frame) where the object's top face lies. The table's height is known (z = 0) but the object's
+// height is not, so it comes from the apparent size change during the descent
+// (estimate_top_height_m): an object of fixed size S seen at camera height z_c has apparent size
+// f S / (z_c - h), so 1 / size is linear in z_c and its zero is the top height h.
+#include <optional>
+#include <vector>
+
+#include "geometry/angles.hpp"
+#include "geometry/pose.hpp"
+#include "perception/segmentation.hpp"
+#include "robot/robot.hpp"
+
+namespace c2f::perception {
+
+/// The object's bounding rectangle on the table: centre, orientation of its long side in
+/// (-pi/2, pi/2], and its size (length >= width), metres.
+struct ObjectObservation {
+  geometry::Pose2 pose;
+  double length_m = 0;
+  double width_m = 0;
+};
+
+/// The camera's pose in the table frame for the end effector at `X_TableFlange`.
+Eigen::Isometry3d camera_pose(const robot::CameraCalibration& camera,
+                              const geometry::Pose4& X_TableFlange);
+
+/// Where the ray through pixel `uv` meets the plane z = `plane_height_m` (table frame), or
+/// nullopt when it does not (ray parallel to or pointing away from the plane).
+std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& camera,
+                                              const Eigen::Isometry3d& X_TableCamera,
+                                              const Eigen::Vector2d& uv, double plane_height_m);
+
+/// The blob's rectangle as seen on the plane z = `top_height_m`. The contour runs through
+/// boundary pixel centres, so `pixel_growth_px` (1 px by default) is added to the rectangle's
+/// sides to recover the region's full extent. Throws std::invalid_argument when a corner does
+/// not reach the plane (the camera is below the top).
+ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration& camera,
+                                const geometry::Pose4& X_TableFlange, double top_height_m,
+                                double pixel_growth_px = 1.0);
+
+/// One view during a descent: the camera's height above the table and the blob's apparent
+/// size (any linear measure, e.g. sqrt(area_px)).
+struct ApparentSize {
+  double camera_height_m = 0;
+  double size_px = 0;
+};
+
+/// The object's top height (m, table frame) by least squares on 1/size = a z_c + b, or nullopt
+/// with fewer than two views, heights spanning less than 1 mm, or a non-positive slope.
+std::optional<double> estimate_top_height_m(const std::vector<ApparentSize>& views);
+
+/// An orientation reported modulo the object's symmetry, in (-period/2, period/2];
+/// nullopt for round objects (no orientation).
+std::optional<double> orientation_modulo_symmetry(double theta_rad, geometry::SymmetryPeriod period);
+
+}  // namespace c2f::perception

@@ -1,0 +1,102 @@
+#include "perception/segmentation.hpp"
+
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace c2f::perception {
+
+namespace {
+
+cv::Mat to_grey(const cv::Mat& image) {
+  if (image.empty()) throw std::invalid_argument("segment_objects: empty image");
+  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
+    throw std::invalid_argument("segment_objects: expected an 8-bit grey or BGR image");
+  }
+  if (image.channels() == 1) return image.clone();
+  cv::Mat grey;
+  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
+double border_foreground_fraction(const cv::Mat& mask) {
+  const int w = mask.cols, h = mask.rows;
+  double on = 0, total = 0;
+  for (int x = 0; x < w; ++x) {
+    on += (mask.at<uchar>(0, x) != 0) + (mask.at<uchar>(h - 1, x) != 0);
+    total += 2;
+  }
+  for (int y = 1; y < h - 1; ++y) {
+    on += (mask.at<uchar>(y, 0) != 0) + (mask.at<uchar>(y, w - 1) != 0);
+    total += 2;
+  }
+  return on / total;
+}
+
+}  // namespace
+
+cv::Mat segment_objects(const cv::Mat& image, const SegmentationParams& params) {
+  cv::Mat grey = to_grey(image);
+  if (params.blur_kernel_px > 1) {
+    cv::GaussianBlur(grey, grey, cv::Size(params.blur_kernel_px | 1, params.blur_kernel_px | 1), 0);
+  }
+  cv::Mat mask;
+  const double level = cv::threshold(grey, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  const cv::Scalar above = cv::mean(grey, mask);
+  const cv::Scalar below = cv::mean(grey, mask == 0);
+  if (cv::countNonZero(mask) == 0 || cv::countNonZero(mask) == static_cast<int>(mask.total()) ||
+      above[0] - below[0] < params.min_contrast_grey) {
+    (void)level;
+    return cv::Mat::zeros(grey.size(), CV_8UC1);
+  }
+  if (border_foreground_fraction(mask) > 0.5) cv::bitwise_not(mask, mask);
+  if (params.morph_kernel_px > 1) {
+    const cv::Mat kernel = cv::getStructuringElement(
+        cv::MORPH_RECT, cv::Size(params.morph_kernel_px, params.morph_kernel_px));
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
+  }
+  return mask;
+}
+
+std::optional<Blob> select_blob(const cv::Mat& mask, const SegmentationParams& params) {
+  if (mask.empty() || mask.type() != CV_8UC1) {
+    throw std::invalid_argument("select_blob: expected a CV_8UC1 mask");
+  }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  double max_area = 0;
+  std::vector<double> areas(contours.size());
+  for (size_t i = 0; i < contours.size(); ++i) {
+    areas[i] = cv::contourArea(contours[i]) + cv::arcLength(contours[i], true) / 2 + 1;
+    max_area = std::max(max_area, areas[i]);
+  }
+  if (max_area < params.min_area_px) return std::nullopt;
+
+  const cv::Point2d centre{(mask.cols - 1) / 2.0, (mask.rows - 1) / 2.0};
+  std::optional<Blob> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < contours.size(); ++i) {
+    if (areas[i] < params.min_area_px || areas[i] < params.candidate_area_fraction * max_area) {
+      continue;
+    }
+    const cv::Moments m = cv::moments(contours[i]);
+    const cv::Point2d centroid{m.m10 / m.m00, m.m01 / m.m00};
+    const double distance = cv::norm(centroid - centre);
+    if (distance < best_distance) {
+      best_distance = distance;
+      Blob blob;
+      blob.contour = contours[i];
+      blob.area_px = areas[i];
+      blob.centroid_px = centroid;
+      blob.rect = cv::minAreaRect(contours[i]);
+      const cv::Rect box = cv::boundingRect(contours[i]);
+      blob.touches_border =
+          box.x <= 0 || box.y <= 0 || box.br().x >= mask.cols || box.br().y >= mask.rows;
+      best = std::move(blob);
+    }
+  }
+  return best;
+}
+
+}  // namespace c2f::perception

@@ -1,0 +1,65 @@
+#include "perception/coarse_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "geometry/angles.hpp"
+#include "geometry/units.hpp"
+#include "perception/model_error.hpp"
+#include "synthetic.hpp"
+
+using namespace c2f::perception;
+using c2f::geometry::deg_to_rad;
+
+TEST(CoarseModel, LabelRoundTripKeepsTheRectangleAngle) {
+  for (double deg : {-44.0, -10.0, 0.0, 30.0, 45.0}) {
+    const BottleneckTransform t{0.01, -0.02, -0.1, deg_to_rad(deg)};
+    const BottleneckTransform back = transform_from_output(coarse_label(t));
+    EXPECT_NEAR(back.dx_m, t.dx_m, 1e-6);
+    EXPECT_NEAR(back.dy_m, t.dy_m, 1e-6);
+    EXPECT_NEAR(back.dz_m, t.dz_m, 1e-6);
+    EXPECT_NEAR(*c2f::geometry::symmetric_angle_error(back.dtheta_rad, t.dtheta_rad,
+                                                      c2f::geometry::kPi / 2),
+                0.0, 1e-6);
+  }
+}
+
+TEST(CoarseModel, FeaturesDescribeTheBlobInTheFlangeFrame) {
+  const auto camera = synth::test_camera();
+  const c2f::geometry::Pose4 ee{0, 0, 0.2, 0};
+  const cv::Mat image = synth::render_box_top(camera, ee, {0.03, 0.02, deg_to_rad(20)}, 0.04,
+                                                0.03, 0.0);
+  const auto f = coarse_features(image, camera.intrinsics, 0.2);
+  ASSERT_TRUE(f);
+  ASSERT_EQ(f->cols, kCoarseFeatureCount);
+  const int base = kCoarseImageSide * kCoarseImageSide;
+  EXPECT_NEAR(f->at<float>(0, base + 0), 0.03 / 0.2, 0.005);  // x / z
+  EXPECT_NEAR(f->at<float>(0, base + 1), 0.02 / 0.2, 0.005);  // y / z
+  EXPECT_NEAR(f->at<float>(0, base + 2), 0.03, 0.001);        // x
+  EXPECT_NEAR(f->at<float>(0, base + 7), std::cos(4 * deg_to_rad(20)), 0.05);
+  EXPECT_NEAR(f->at<float>(0, base + 8), std::sin(4 * deg_to_rad(20)), 0.05);
+
+  const cv::Mat blank(256, 256, CV_8UC3, cv::Scalar(200, 200, 200));
+  EXPECT_FALSE(coarse_features(blank, camera.intrinsics, 0.2).has_value());
+}
+
+TEST(CoarseModel, MissingOrCorruptModelNamesTheFile) {
+  const std::string missing = "/nonexistent/models/coarse_f.yml";
+  try {
+    CoarseModel::load(missing, kCoarseModelKindF);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
+  }
+  const std::string corrupt = (std::filesystem::temp_directory_path() / "c2f_coarse_g.yml").string();
+  std::ofstream(corrupt) << "%YAML:1.0\nkind: coarse_g\ninput_mean: 3\n";
+  try {
+    CoarseModel::load(corrupt, kCoarseModelKindG);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find(corrupt), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(corrupt);
+}
