@@ -1,0 +1,135 @@
+#include "sim/camera_renderer.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+
+#include "sim/shape_mesh.hpp"
+
+namespace c2f::sim {
+
+namespace {
+
+constexpr int kShift = 4;  // sub-pixel bits for fillConvexPoly
+constexpr double kNear_m = 0.005;
+
+struct Polygon {
+  double depth;
+  std::vector<cv::Point> pts;
+  cv::Scalar colour;
+};
+
+/// Clips a polygon (camera frame) to z >= kNear_m (Sutherland-Hodgman, one plane).
+std::vector<Eigen::Vector3d> clip_near(const std::vector<Eigen::Vector3d>& in) {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Eigen::Vector3d& a = in[i];
+    const Eigen::Vector3d& b = in[(i + 1) % in.size()];
+    const bool ia = a.z() >= kNear_m, ib = b.z() >= kNear_m;
+    if (ia) out.push_back(a);
+    if (ia != ib) out.push_back(a + (b - a) * ((kNear_m - a.z()) / (b.z() - a.z())));
+  }
+  return out;
+}
+
+class Painter {
+ public:
+  Painter(const geometry::PinholeIntrinsics& K, const Eigen::Isometry3d& X_CT, const Eigen::Vector3d& p_TC,
+          const Eigen::Vector3d& light_T, double gain)
+      : K_(K), X_CT_(X_CT), p_TC_(p_TC), light_T_(light_T), gain_(gain) {}
+
+  void add_solid(const ObjectSpec& spec, const Eigen::Isometry3d& X_TO, int segments) {
+    for (const Face& f : shape_faces(spec, segments)) {
+      const Eigen::Vector3d n_T = X_TO.linear() * f.normal;
+      const Eigen::Vector3d v0_T = X_TO * f.vertices[0];
+      if (n_T.dot(p_TC_ - v0_T) <= 0) continue;  // back face
+      std::vector<Eigen::Vector3d> pts_T;
+      for (const auto& v : f.vertices) pts_T.push_back(X_TO * v);
+      add_face(pts_T, n_T, spec.colour);
+    }
+  }
+
+  void add_face(const std::vector<Eigen::Vector3d>& pts_T, const Eigen::Vector3d& n_T, const Colour& colour) {
+    std::vector<Eigen::Vector3d> pts_C;
+    pts_C.reserve(pts_T.size());
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : pts_T) {
+      pts_C.push_back(X_CT_ * p);
+      centre += p;
+    }
+    centre /= double(pts_T.size());
+    pts_C = clip_near(pts_C);
+    if (pts_C.size() < 3) return;
+    Polygon poly;
+    poly.depth = (centre - p_TC_).norm();
+    const double scale = double(1 << kShift);
+    for (const auto& p : pts_C) {
+      const double u = K_.fx_px * p.x() / p.z() + K_.cx_px;  // OpenCV convention: integer = pixel centre
+      const double v = K_.fy_px * p.y() / p.z() + K_.cy_px;
+      poly.pts.emplace_back(cvRound(u * scale), cvRound(v * scale));
+    }
+    const double lambert = std::max(0.0, n_T.dot(light_T_));
+    const double shade = gain_ * (0.45 + 0.6 * lambert);
+    poly.colour = cv::Scalar(std::min(255.0, colour.b * shade), std::min(255.0, colour.g * shade), std::min(255.0, colour.r * shade));
+    polys_.push_back(std::move(poly));
+  }
+
+  void paint(cv::Mat& image) {
+    std::stable_sort(polys_.begin(), polys_.end(), [](const Polygon& a, const Polygon& b) { return a.depth > b.depth; });
+    for (const auto& p : polys_) cv::fillConvexPoly(image, p.pts, p.colour, cv::LINE_8, kShift);
+  }
+
+ private:
+  const geometry::PinholeIntrinsics& K_;
+  Eigen::Isometry3d X_CT_;
+  Eigen::Vector3d p_TC_, light_T_;
+  double gain_;
+  std::vector<Polygon> polys_;
+};
+
+}  // namespace
+
+cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
+                      const Eigen::Isometry3d& X_TableCamera, const CameraRenderOptions& options,
+                      std::mt19937_64& rng) {
+  double gain = 1.0;
+  Eigen::Vector3d light(0.25, 0.15, 1.0);
+  if (options.lighting_variation > 0) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    gain += options.lighting_variation * u(rng);
+    light.x() += 2 * options.lighting_variation * u(rng);
+    light.y() += 2 * options.lighting_variation * u(rng);
+  }
+  light.normalize();
+  const Eigen::Isometry3d X_CT = X_TableCamera.inverse();
+  const Eigen::Vector3d p_TC = X_TableCamera.translation();
+  cv::Mat image(K.height_px, K.width_px, CV_8UC3, cv::Scalar(40 * gain, 42 * gain, 45 * gain));  // floor
+  Painter painter(K, X_CT, p_TC, light, gain);
+  const TableSpec& t = cell.table;
+  // The table top is drawn first (it is below everything on it), then the solids by depth.
+  {
+    Painter table(K, X_CT, p_TC, light, gain);
+    table.add_face({{t.x_min_m, t.y_min_m, 0}, {t.x_max_m, t.y_min_m, 0}, {t.x_max_m, t.y_max_m, 0}, {t.x_min_m, t.y_max_m, 0}},
+                   {0, 0, 1}, t.colour);
+    table.paint(image);
+  }
+  for (const Wall& w : cell.walls) {
+    Eigen::Isometry3d X_TW = Eigen::Isometry3d::Identity();
+    X_TW.translate(Eigen::Vector3d(w.pose.x_m, w.pose.y_m, 0));
+    X_TW.rotate(Eigen::AngleAxisd(w.pose.theta_rad, Eigen::Vector3d::UnitZ()));
+    painter.add_solid(wall_spec(w), X_TW, 4);
+  }
+  for (const ObjectState& o : cell.objects) painter.add_solid(o.spec, o.X_TableObject, 40);
+  painter.paint(image);
+  if (options.noise_sigma > 0) {
+    cv::Mat noise(image.size(), CV_16SC3);
+    cv::RNG cv_rng(rng());
+    cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, options.noise_sigma);
+    cv::Mat out;
+    cv::add(image, noise, out, cv::noArray(), CV_8UC3);
+    return out;
+  }
+  return image;
+}
+
+}  // namespace c2f::sim

@@ -1,0 +1,319 @@
+#include "sim/world.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "geometry/units.hpp"
+#include "sim/shape_mesh.hpp"
+
+namespace c2f::sim {
+
+namespace {
+
+/// Contacts slipping faster than this are treated as sliding.
+constexpr double kSlidingSpeed_m_s = 5e-4;
+
+struct OdeProcess {
+  OdeProcess() { dInitODE2(0); }
+  ~OdeProcess() { dCloseODE(); }
+};
+
+struct OdeThread {
+  OdeThread() { dAllocateODEDataForThread(dAllocateMaskAll); }
+  ~OdeThread() { dCleanupODEAllDataForThread(); }
+};
+
+void set_rotation_z(dBodyID body, double yaw) {
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, 0, 1, yaw);
+  dBodySetRotation(body, R);
+}
+
+/// Mass properties of a uniform prism over a convex CCW footprint centred on its centroid.
+void prism_mass(dMass& m, const std::vector<Eigen::Vector2d>& fp, double height, double mass) {
+  double area = 0, ixx = 0, iyy = 0;  // second moments of area about the centroid
+  for (std::size_t i = 0; i < fp.size(); ++i) {
+    const Eigen::Vector2d& a = fp[i];
+    const Eigen::Vector2d& b = fp[(i + 1) % fp.size()];
+    const double c = a.x() * b.y() - b.x() * a.y();
+    area += c / 2;
+    ixx += c * (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) / 12;
+    iyy += c * (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()) / 12;
+  }
+  const double per_area = mass / area;
+  const double h2 = height * height / 12;
+  dMassSetZero(&m);
+  m.mass = mass;
+  m.I[0] = per_area * ixx + mass * h2;  // about x: y^2 + z^2
+  m.I[5] = per_area * iyy + mass * h2;  // about y
+  m.I[10] = per_area * (ixx + iyy);     // about z
+}
+
+}  // namespace
+
+void ensure_ode_initialised() {
+  static const OdeProcess process;
+  thread_local const OdeThread thread;
+  (void)process;
+  (void)thread;
+}
+
+World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
+    : step_s_(scene.step_s), table_(scene.table), walls_(scene.walls), tactile_(scene.tactile),
+      flange_(scene.arm.home) {
+  ensure_ode_initialised();
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0, 0, -9.81);
+  dWorldSetERP(world_, 0.2);
+  dWorldSetCFM(world_, 1e-6);
+  dWorldSetQuickStepNumIterations(world_, 20);
+  dWorldSetContactSurfaceLayer(world_, 0.0002);
+  dWorldSetContactMaxCorrectingVel(world_, 0.5);
+  space_ = dSimpleSpaceCreate(nullptr);
+  contacts_ = dJointGroupCreate(0);
+
+  dGeomID table = dCreatePlane(space_, 0, 0, 1, 0);
+  dGeomSetData(table, &table_tag_);
+
+  for (const Wall& w : walls_) {
+    dGeomID g = dCreateBox(space_, w.length_m, w.thickness_m, w.height_m);
+    dGeomSetPosition(g, w.pose.x_m, w.pose.y_m, w.height_m / 2);
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0, 0, 1, w.pose.theta_rad);
+    dGeomSetRotation(g, R);
+    static_tags_.push_back(std::make_unique<GeomTag>(GeomTag{Kind::kWall, -1}));
+    dGeomSetData(g, static_tags_.back().get());
+  }
+
+  for (std::size_t i = 0; i < objects.size(); ++i) add_object(objects[i], static_cast<int>(i));
+
+  // The end effector: kinematic body in the sensor frame S; dome sphere at the origin, a
+  // cylinder (the sensor's body) behind it along -x_S.
+  sensor_body_ = dBodyCreate(world_);
+  dBodySetKinematic(sensor_body_);
+  const double R = tactile_.dome_radius_m;
+  dGeomID dome = dCreateSphere(space_, R);
+  dGeomSetBody(dome, sensor_body_);
+  dGeomSetData(dome, &sensor_tag_);
+  const double body_len = 0.03;
+  dGeomID shaft = dCreateCylinder(space_, R, body_len);
+  dGeomSetBody(shaft, sensor_body_);
+  dGeomSetData(shaft, &sensor_tag_);
+  dMatrix3 Ry;
+  dRFromAxisAndAngle(Ry, 0, 1, 0, geometry::kPi / 2);  // cylinder axis z -> x
+  dGeomSetOffsetRotation(shaft, Ry);
+  dGeomSetOffsetPosition(shaft, -body_len / 2, 0, 0);
+  set_end_effector_motion(flange_, flange_);
+}
+
+World::~World() {
+  dJointGroupDestroy(contacts_);
+  dSpaceDestroy(space_);  // destroys the geoms it holds
+  dWorldDestroy(world_);
+}
+
+void World::add_object(const PlacedObject& placed, int index) {
+  auto b = std::make_unique<Body>();
+  b->name = placed.name;
+  b->spec = placed.spec;
+  b->tag = {Kind::kObject, index};
+  const ObjectSpec& s = b->spec;
+  b->body = dBodyCreate(world_);
+  dMass m;
+  if (s.shape == ShapeKind::kBox) {
+    b->geom = dCreateBox(space_, s.size_x_m, s.size_y_m, s.height_m);
+    dMassSetBoxTotal(&m, s.mass_kg, s.size_x_m, s.size_y_m, s.height_m);
+    b->com_height_m = s.height_m / 2;
+  } else if (s.is_prism()) {
+    // Convex hull data in the body frame (centre of mass at the prism's middle).
+    const double hz = s.height_m / 2;
+    for (const auto& v : s.footprint_m) b->points.insert(b->points.end(), {v.x(), v.y(), -hz});
+    for (const auto& v : s.footprint_m) b->points.insert(b->points.end(), {v.x(), v.y(), hz});
+    const unsigned n = static_cast<unsigned>(s.footprint_m.size());
+    b->planes.insert(b->planes.end(), {0, 0, 1, hz, 0, 0, -1, hz});
+    b->polygons.push_back(n);
+    for (unsigned k = 0; k < n; ++k) b->polygons.push_back(n + k);
+    b->polygons.push_back(n);
+    for (unsigned k = n; k-- > 0;) b->polygons.push_back(k);
+    for (unsigned k = 0; k < n; ++k) {
+      const Eigen::Vector2d& p = s.footprint_m[k];
+      const Eigen::Vector2d& q = s.footprint_m[(k + 1) % n];
+      const Eigen::Vector2d e = (q - p).normalized();
+      const Eigen::Vector2d nrm(e.y(), -e.x());
+      b->planes.insert(b->planes.end(), {nrm.x(), nrm.y(), 0, nrm.dot(p)});
+      b->polygons.insert(b->polygons.end(), {4u, k, (k + 1) % n, n + (k + 1) % n, n + k});
+    }
+    b->geom = dCreateConvex(space_, b->planes.data(), static_cast<unsigned>(b->planes.size() / 4),
+                            b->points.data(), 2 * n, b->polygons.data());
+    prism_mass(m, s.footprint_m, s.height_m, s.mass_kg);
+    b->com_height_m = hz;
+  } else if (s.shape == ShapeKind::kCylinder) {
+    b->geom = dCreateCylinder(space_, s.radius_m, s.height_m);
+    dMassSetCylinderTotal(&m, s.mass_kg, 3, s.radius_m, s.height_m);
+    b->com_height_m = s.height_m / 2;
+  } else {
+    b->geom = dCreateSphere(space_, s.radius_m);
+    dMassSetSphereTotal(&m, s.mass_kg, s.radius_m);
+    b->com_height_m = s.radius_m;
+  }
+  dBodySetMass(b->body, &m);
+  dGeomSetBody(b->geom, b->body);
+  dGeomSetData(b->geom, &b->tag);
+  objects_.push_back(std::move(b));
+  set_object_pose(static_cast<std::size_t>(index), placed.pose);
+}
+
+void World::set_object_pose(std::size_t i, const geometry::Pose2& pose) {
+  Body& b = *objects_.at(i);
+  dBodySetPosition(b.body, pose.x_m, pose.y_m, b.com_height_m);
+  set_rotation_z(b.body, pose.theta_rad);
+  dBodySetLinearVel(b.body, 0, 0, 0);
+  dBodySetAngularVel(b.body, 0, 0, 0);
+  dBodyEnable(b.body);
+}
+
+Eigen::Isometry3d World::object_isometry(std::size_t i) const {
+  const Body& b = *objects_.at(i);
+  const dReal* p = dBodyGetPosition(b.body);
+  const dReal* R = dBodyGetRotation(b.body);  // row-major 3x4
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d rot;
+  rot << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  X.linear() = rot;
+  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]) - rot.col(2) * b.com_height_m;
+  return X;
+}
+
+geometry::Pose2 World::object_pose(std::size_t i) const {
+  const Eigen::Isometry3d X = object_isometry(i);
+  const Eigen::Vector3d x_axis = X.linear().col(0);
+  return {X.translation().x(), X.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
+}
+
+Eigen::Vector3d World::object_linear_velocity(std::size_t i) const {
+  const dReal* v = dBodyGetLinearVel(objects_.at(i)->body);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d World::object_angular_velocity(std::size_t i) const {
+  const dReal* w = dBodyGetAngularVel(objects_.at(i)->body);
+  return {w[0], w[1], w[2]};
+}
+
+Eigen::Isometry3d World::X_TableSensor() const { return sensor_frame(flange_, tactile_.p_FlangeDomeCentre_m); }
+
+void World::set_end_effector_motion(const geometry::Pose4& now, const geometry::Pose4& next) {
+  flange_ = now;
+  const Eigen::Isometry3d X0 = sensor_frame(now, tactile_.p_FlangeDomeCentre_m);
+  const Eigen::Isometry3d X1 = sensor_frame(next, tactile_.p_FlangeDomeCentre_m);
+  const Eigen::Vector3d p = X0.translation();
+  const Eigen::Vector3d v = (X1.translation() - p) / step_s_;
+  dBodySetPosition(sensor_body_, p.x(), p.y(), p.z());
+  set_rotation_z(sensor_body_, now.r_rad);
+  dBodySetLinearVel(sensor_body_, v.x(), v.y(), v.z());
+  dBodySetAngularVel(sensor_body_, 0, 0, (next.r_rad - now.r_rad) / step_s_);
+}
+
+void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide_pair(a, b); }
+
+void World::collide_pair(dGeomID ga, dGeomID gb) {
+  const auto* ta = static_cast<const GeomTag*>(dGeomGetData(ga));
+  const auto* tb = static_cast<const GeomTag*>(dGeomGetData(gb));
+  const bool a_obj = ta->kind == Kind::kObject, b_obj = tb->kind == Kind::kObject;
+  if (!a_obj && !b_obj) return;  // static/kinematic pairs: nothing to simulate
+  // Order so that `ga` is an object.
+  if (!a_obj) {
+    std::swap(ga, gb);
+    std::swap(ta, tb);
+  }
+  const bool sensor = tb->kind == Kind::kSensor;
+  constexpr int kMax = 8;
+  dContactGeom cg[kMax];
+  const int n = dCollide(ga, gb, kMax, cg, sizeof(dContactGeom));
+  if (n == 0) return;
+  const Body& oa = *objects_[static_cast<std::size_t>(ta->object_index)];
+  double mu = oa.spec.friction;
+  if (tb->kind == Kind::kTable) mu = std::sqrt(oa.spec.friction * table_.friction);
+  if (tb->kind == Kind::kObject) mu = std::sqrt(oa.spec.friction * objects_[static_cast<std::size_t>(tb->object_index)]->spec.friction);
+  if (sensor) mu = tactile_.friction;
+  dBodyID ba = dGeomGetBody(ga), bb = dGeomGetBody(gb);
+  if (sensor || tb->kind == Kind::kObject) {
+    dBodyEnable(ba);
+    if (tb->kind == Kind::kObject) dBodyEnable(bb);
+  }
+  // Soft contact of the dome: erp = h k / (h k + c), cfm = 1 / (h k + c).
+  const double hk = step_s_ * tactile_.stiffness_n_m;
+  const double soft_erp = hk / (hk + tactile_.damping_n_s_m);
+  const double soft_cfm = 1.0 / (hk + tactile_.damping_n_s_m);
+  for (int i = 0; i < n; ++i) {
+    dContact c{};
+    c.geom = cg[i];
+    c.surface.mode = dContactApprox1;
+    c.surface.mu = mu;
+    if (sensor) {
+      c.surface.mode |= dContactSoftERP | dContactSoftCFM;
+      c.surface.soft_erp = soft_erp;
+      c.surface.soft_cfm = soft_cfm;
+      stats_.max_sensor_penetration_m = std::max(stats_.max_sensor_penetration_m, cg[i].depth);
+      ++stats_.sensor_contacts;
+    } else if (cg[i].depth > stats_.max_penetration_m) {
+      stats_.max_penetration_m = cg[i].depth;
+      stats_.deepest_pair = fmt::format("'{}' and {}", oa.name,
+                                        tb->kind == Kind::kTable ? "the table"
+                                        : tb->kind == Kind::kWall ? "a wall"
+                                                                  : "'" + objects_[static_cast<std::size_t>(tb->object_index)]->name + "'");
+    }
+    // Slip-aligned friction: the first friction direction along the relative sliding velocity.
+    dVector3 va{0, 0, 0, 0}, vb{0, 0, 0, 0};
+    dBodyGetPointVel(ba, cg[i].pos[0], cg[i].pos[1], cg[i].pos[2], va);
+    if (bb) dBodyGetPointVel(bb, cg[i].pos[0], cg[i].pos[1], cg[i].pos[2], vb);
+    Eigen::Vector3d rel(va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]);
+    const Eigen::Vector3d nrm(cg[i].normal[0], cg[i].normal[1], cg[i].normal[2]);
+    const Eigen::Vector3d slip = rel - rel.dot(nrm) * nrm;
+    // While sliding, friction acts only along the slip (Coulomb: |f| <= mu N in total); the
+    // default pyramid would also resist the perpendicular slip that lets a pushed object turn.
+    if (slip.norm() > kSlidingSpeed_m_s) {
+      const Eigen::Vector3d dir = slip.normalized();
+      c.surface.mode |= dContactFDir1 | dContactMu2;
+      c.surface.mu2 = 0;
+      c.fdir1[0] = dir.x();
+      c.fdir1[1] = dir.y();
+      c.fdir1[2] = dir.z();
+    }
+    dJointID j = dJointCreateContact(world_, contacts_, &c);
+    dJointAttach(j, ba, bb);
+    if (sensor && feedback_count_ < kMaxSensorFeedback) dJointSetFeedback(j, &feedback_[static_cast<std::size_t>(feedback_count_++)]);
+  }
+}
+
+void World::step() {
+  stats_ = ContactStats{};
+  feedback_count_ = 0;
+  dSpaceCollide(space_, this, &World::near_callback);
+  // ODE's quick step reorders constraints with its process-wide generator: reseed it per step
+  // so a world's trajectory does not depend on what ran before it in the process.
+  dRandSetSeed(steps_);
+  dWorldQuickStep(world_, step_s_);
+  for (int i = 0; i < feedback_count_; ++i) {
+    const dJointFeedback& f = feedback_[static_cast<std::size_t>(i)];
+    stats_.sensor_force_n -= Eigen::Vector3d(f.f1[0], f.f1[1], f.f1[2]);  // reaction on the sensor
+  }
+  dJointGroupEmpty(contacts_);
+  time_s_ += step_s_;
+  ++steps_;
+}
+
+CellSnapshot World::snapshot() const {
+  CellSnapshot s;
+  s.table = table_;
+  s.walls = walls_;
+  for (std::size_t i = 0; i < objects_.size(); ++i)
+    s.objects.push_back({objects_[i]->name, objects_[i]->spec, object_isometry(i)});
+  s.flange = flange_;
+  s.X_TableSensor = X_TableSensor();
+  s.dome_radius_m = tactile_.dome_radius_m;
+  return s;
+}
+
+}  // namespace c2f::sim

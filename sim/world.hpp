@@ -1,0 +1,117 @@
+#pragma once
+// The ODE world of the work cell: table plane, objects, static walls, and the kinematic end
+// effector carrying the tactile dome (sphere + cylinder behind it). SI units, table frame T.
+//
+// The world only steps physics; the arm's motion comes from outside (set_end_effector_motion
+// before each step). Ground truth (object poses, sensor forces) is for the harness and metrics.
+#include <ode/ode.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.hpp"
+#include "sim/cell_snapshot.hpp"
+#include "sim/scene.hpp"
+
+namespace c2f::sim {
+
+/// Initialises ODE once per process and per thread (safe to call repeatedly).
+void ensure_ode_initialised();
+
+/// Contact diagnostics of the last step.
+struct ContactStats {
+  /// Deepest penetration among object/table/wall/object contacts (metres).
+  double max_penetration_m = 0;
+  std::string deepest_pair;
+  /// Deepest penetration of the dome into an object (metres).
+  double max_sensor_penetration_m = 0;
+  int sensor_contacts = 0;
+  /// Total contact force on the end effector from objects, table frame (N).
+  Eigen::Vector3d sensor_force_n = Eigen::Vector3d::Zero();
+};
+
+class World {
+ public:
+  World(const Scene& scene, const std::vector<PlacedObject>& objects);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Places the end effector at `flange_now` with the velocity that reaches `flange_next` after
+  /// one step. Call before every step.
+  void set_end_effector_motion(const geometry::Pose4& flange_now, const geometry::Pose4& flange_next);
+  /// Advances physics by one step of step_s().
+  void step();
+
+  double time_s() const { return time_s_; }
+  double step_s() const { return step_s_; }
+  std::uint64_t steps() const { return steps_; }
+
+  std::size_t object_count() const { return objects_.size(); }
+  const std::string& object_name(std::size_t i) const { return objects_[i]->name; }
+  const ObjectSpec& object_spec(std::size_t i) const { return objects_[i]->spec; }
+  /// Ground truth: the pose of object i's body frame O in the table frame, and its planar pose.
+  Eigen::Isometry3d object_isometry(std::size_t i) const;
+  geometry::Pose2 object_pose(std::size_t i) const;
+  Eigen::Vector3d object_linear_velocity(std::size_t i) const;
+  Eigen::Vector3d object_angular_velocity(std::size_t i) const;
+  /// Teleports object i (at rest) to a planar pose on the table.
+  void set_object_pose(std::size_t i, const geometry::Pose2& pose);
+
+  const ContactStats& contact_stats() const { return stats_; }
+  const geometry::Pose4& flange() const { return flange_; }
+  Eigen::Isometry3d X_TableSensor() const;
+  const TableSpec& table() const { return table_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const TactileSpec& tactile() const { return tactile_; }
+
+  /// A copy of the geometry for the renderers.
+  CellSnapshot snapshot() const;
+
+ private:
+  enum class Kind { kTable, kWall, kObject, kSensor };
+  struct GeomTag {
+    Kind kind;
+    int object_index;
+  };
+  struct Body {
+    std::string name;
+    ObjectSpec spec;
+    dBodyID body = nullptr;
+    dGeomID geom = nullptr;
+    double com_height_m = 0;  ///< body frame origin above O
+    std::vector<double> planes, points;
+    std::vector<unsigned> polygons;
+    GeomTag tag{Kind::kObject, 0};
+  };
+
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+  void collide_pair(dGeomID a, dGeomID b);
+  void add_object(const PlacedObject& placed, int index);
+
+  double step_s_;
+  double time_s_ = 0;
+  std::uint64_t steps_ = 0;
+  TableSpec table_;
+  std::vector<Wall> walls_;
+  TactileSpec tactile_;
+  geometry::Pose4 flange_;
+
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  dBodyID sensor_body_ = nullptr;
+  std::vector<std::unique_ptr<Body>> objects_;
+  std::vector<std::unique_ptr<GeomTag>> static_tags_;
+  GeomTag table_tag_{Kind::kTable, -1};
+  GeomTag sensor_tag_{Kind::kSensor, -1};
+
+  static constexpr int kMaxSensorFeedback = 64;
+  std::array<dJointFeedback, kMaxSensorFeedback> feedback_{};
+  int feedback_count_ = 0;
+  ContactStats stats_;
+};
+
+}  // namespace c2f::sim
