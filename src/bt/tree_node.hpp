@@ -134,13 +134,6 @@ class TreeNode {
   NodeStatus status_ = NodeStatus::kIdle;
 };
 
-namespace detail {
-/// Converts `value` (holding `from`) into a std::any holding `to`: same type; parse of a
-/// string; text form to a string; safe numeric / enum conversion. nullopt when impossible.
-/// Throws ConversionError for an unparsable string.
-std::optional<std::any> convert_any(const std::any& value, const TypeInfo& from, const TypeInfo& to,
-                                    const EnumRegistry& enums);
-}  // namespace detail
 
 template <class T>
 std::optional<T> TreeNode::try_get_input(std::string_view port) const {

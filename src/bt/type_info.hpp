@@ -64,6 +64,12 @@ class TypeInfo {
 
 namespace detail {
 
+/// Converts `value` (holding `from`) into a std::any holding `to`: same type; parse of a
+/// string; text form to a string; safe numeric / enum conversion. nullopt when impossible.
+/// Throws ConversionError for an unparsable string.
+std::optional<std::any> convert_any(const std::any& value, const TypeInfo& from, const TypeInfo& to,
+                                    const EnumRegistry& enums);
+
 /// Demangled C++ type name, for types without a StringConverter.
 std::string demangle(const std::type_info& type);
 

@@ -1,0 +1,26 @@
+#pragma once
+// ScriptCondition(code) (BT.CPP 4.x ScriptCondition).
+#include <memory>
+#include <string>
+
+#include "bt/action_node.hpp"
+#include "bt/script/program.hpp"
+
+namespace c2f::bt {
+
+/// Evaluates `code` (compiled at load); SUCCESS when the value is truthy, else FAILURE.
+class ScriptCondition : public ConditionNode {
+ public:
+  ScriptCondition(const std::string& name, const NodeConfig& config);
+
+  static PortsList provided_ports() {
+    return {input_port<std::string>("code", "Piece of code that can be parsed. Must return false or true")};
+  }
+
+  NodeStatus tick() override;
+
+ private:
+  script::Program program_;
+};
+
+}  // namespace c2f::bt

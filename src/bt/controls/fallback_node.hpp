@@ -1,0 +1,55 @@
+#pragma once
+// Fallback (BT.CPP 4.x FallbackNode): tries children in order until one succeeds.
+#include <stdexcept>
+#include <string>
+
+#include "bt/control_node.hpp"
+
+namespace c2f::bt {
+
+/// RUNNING: returns RUNNING, keeps its index. SUCCESS: resets all children, index 0, SUCCESS.
+/// FAILURE / SKIPPED: next child. After the last: resets all children and returns FAILURE, or
+/// SKIPPED when every child was skipped.
+class FallbackNode : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+  NodeStatus tick() override {
+    const std::size_t n = children_count();
+    if (!is_active(status())) skipped_count_ = 0;
+    set_status(NodeStatus::kRunning);
+    while (current_ < n) {
+      const NodeStatus s = children()[current_]->execute_tick();
+      switch (s) {
+        case NodeStatus::kRunning: return NodeStatus::kRunning;
+        case NodeStatus::kSuccess:
+          reset_children();
+          current_ = 0;
+          return NodeStatus::kSuccess;
+        case NodeStatus::kFailure: ++current_; break;
+        case NodeStatus::kSkipped:
+          ++current_;
+          ++skipped_count_;
+          break;
+        case NodeStatus::kIdle: throw std::logic_error(path() + ": a child returned IDLE");
+      }
+    }
+    const bool all_skipped = skipped_count_ == n;
+    reset_children();
+    current_ = 0;
+    skipped_count_ = 0;
+    return all_skipped ? NodeStatus::kSkipped : NodeStatus::kFailure;
+  }
+
+  void halt() override {
+    current_ = 0;
+    skipped_count_ = 0;
+    ControlNode::halt();
+  }
+
+ private:
+  std::size_t current_ = 0;
+  std::size_t skipped_count_ = 0;
+};
+
+}  // namespace c2f::bt

@@ -1,0 +1,55 @@
+#pragma once
+// Sequence (BT.CPP 4.x SequenceNode): ticks children in order, resuming at the RUNNING one.
+#include <stdexcept>
+#include <string>
+
+#include "bt/control_node.hpp"
+
+namespace c2f::bt {
+
+/// RUNNING: returns RUNNING, keeps its index. FAILURE: resets all children (halting RUNNING
+/// ones), index back to 0, FAILURE. SUCCESS / SKIPPED: next child. After the last child: resets
+/// all children and returns SUCCESS, or SKIPPED when every child was skipped.
+class SequenceNode : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+  NodeStatus tick() override {
+    const std::size_t n = children_count();
+    if (!is_active(status())) skipped_count_ = 0;
+    set_status(NodeStatus::kRunning);
+    while (current_ < n) {
+      const NodeStatus s = children()[current_]->execute_tick();
+      switch (s) {
+        case NodeStatus::kRunning: return NodeStatus::kRunning;
+        case NodeStatus::kFailure:
+          reset_children();
+          current_ = 0;
+          return NodeStatus::kFailure;
+        case NodeStatus::kSuccess: ++current_; break;
+        case NodeStatus::kSkipped:
+          ++current_;
+          ++skipped_count_;
+          break;
+        case NodeStatus::kIdle: throw std::logic_error(path() + ": a child returned IDLE");
+      }
+    }
+    const bool all_skipped = skipped_count_ == n;
+    reset_children();
+    current_ = 0;
+    skipped_count_ = 0;
+    return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  }
+
+  void halt() override {
+    current_ = 0;
+    skipped_count_ = 0;
+    ControlNode::halt();
+  }
+
+ private:
+  std::size_t current_ = 0;
+  std::size_t skipped_count_ = 0;
+};
+
+}  // namespace c2f::bt

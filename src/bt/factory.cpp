@@ -1,0 +1,108 @@
+#include "bt/factory.hpp"
+
+#include <stdexcept>
+
+#include "bt/actions/always_failure_node.hpp"
+#include "bt/actions/always_success_node.hpp"
+#include "bt/actions/script_condition.hpp"
+#include "bt/actions/script_node.hpp"
+#include "bt/actions/scripted_node.hpp"
+#include "bt/actions/set_blackboard_node.hpp"
+#include "bt/actions/sleep_node.hpp"
+#include "bt/controls/fallback_node.hpp"
+#include "bt/controls/if_then_else_node.hpp"
+#include "bt/controls/parallel_all_node.hpp"
+#include "bt/controls/parallel_node.hpp"
+#include "bt/controls/reactive_fallback.hpp"
+#include "bt/controls/reactive_sequence.hpp"
+#include "bt/controls/sequence_node.hpp"
+#include "bt/controls/sequence_with_memory_node.hpp"
+#include "bt/controls/while_do_else_node.hpp"
+#include "bt/decorators/delay_node.hpp"
+#include "bt/decorators/force_failure_node.hpp"
+#include "bt/decorators/force_success_node.hpp"
+#include "bt/decorators/inverter_node.hpp"
+#include "bt/decorators/keep_running_until_failure_node.hpp"
+#include "bt/decorators/repeat_node.hpp"
+#include "bt/decorators/retry_node.hpp"
+#include "bt/decorators/run_once_node.hpp"
+#include "bt/decorators/subtree_node.hpp"
+#include "bt/decorators/timeout_node.hpp"
+#include "bt/tree_builder.hpp"
+#include "bt/xml_document.hpp"
+
+namespace c2f::bt {
+
+Factory::Factory() : enums_(std::make_shared<EnumRegistry>()), clock_(std::make_shared<SteadyClock>()) {
+  register_node_type<SequenceNode>("Sequence", "Ticks children in order until one fails");
+  register_node_type<SequenceWithMemoryNode>("SequenceWithMemory",
+                                             "A Sequence that resumes at the failed child instead of restarting");
+  register_node_type<ReactiveSequence>("ReactiveSequence", "A Sequence that re-ticks earlier children every tick");
+  register_node_type<FallbackNode>("Fallback", "Ticks children in order until one succeeds");
+  register_node_type<ReactiveFallback>("ReactiveFallback", "A Fallback that re-ticks earlier children every tick");
+  register_node_type<ParallelNode>("Parallel", "Ticks all children; thresholds decide success and failure");
+  register_node_type<ParallelAllNode>("ParallelAll", "Ticks all children until all complete");
+  register_node_type<IfThenElseNode>("IfThenElse", "Children: condition, then, [else]");
+  register_node_type<WhileDoElseNode>("WhileDoElse", "Children: condition (re-checked every tick), do, [else]");
+  register_node_type<InverterNode>("Inverter", "Swaps SUCCESS and FAILURE");
+  register_node_type<ForceSuccessNode>("ForceSuccess", "A completed child gives SUCCESS");
+  register_node_type<ForceFailureNode>("ForceFailure", "A completed child gives FAILURE");
+  register_node_type<RepeatNode>("Repeat", "Repeats a succeeding child num_cycles times");
+  register_node_type<RetryNode>("RetryUntilSuccessful", "Retries a failing child up to num_attempts times");
+  register_node_type<KeepRunningUntilFailureNode>("KeepRunningUntilFailure", "RUNNING until the child fails");
+  register_node_type<TimeoutNode>("Timeout", "Halts the child and fails after msec on the tree clock");
+  register_node_type<DelayNode>("Delay", "Ticks the child after delay_msec on the tree clock");
+  register_node_type<RunOnceNode>("RunOnce", "Runs the child to completion once");
+  register_node_type<SubTreeNode>("SubTree", "Instantiates a BehaviorTree in its own blackboard scope");
+  register_node_type<AlwaysSuccessNode>("AlwaysSuccess", "Returns SUCCESS");
+  register_node_type<AlwaysFailureNode>("AlwaysFailure", "Returns FAILURE");
+  register_node_type<SetBlackboardNode>("SetBlackboard", "Writes value into the entry named by output_key");
+  register_node_type<SleepNode>("Sleep", "RUNNING for msec on the tree clock, then SUCCESS");
+  register_node_type<ScriptNode>("Script", "Evaluates a script, returns SUCCESS");
+  register_node_type<ScriptCondition>("ScriptCondition", "SUCCESS when the script's value is true");
+  register_node_type<ScriptedNode>("Scripted", "Testing leaf: returns the listed statuses on successive ticks");
+  NodeManifest& subtree = manifests_.at("SubTree");
+  subtree.kind = NodeKind::kSubTree;
+  subtree.min_children = 0;
+  subtree.max_children = 0;
+  for (auto& [id, m] : manifests_) m.builtin = true;
+}
+
+Factory::~Factory() = default;
+
+void Factory::add_manifest(NodeManifest manifest, NodeBuilder builder) {
+  if (manifest.id.empty()) throw std::logic_error("Factory: empty node type ID");
+  if (manifests_.count(manifest.id) != 0) {
+    throw std::logic_error("Factory: node type '" + manifest.id + "' is already registered");
+  }
+  builders_.emplace(manifest.id, std::move(builder));
+  const std::string id = manifest.id;
+  manifests_.emplace(id, std::move(manifest));
+}
+
+const NodeManifest* Factory::manifest(std::string_view id) const {
+  const auto it = manifests_.find(id);
+  return it == manifests_.end() ? nullptr : &it->second;
+}
+
+void Factory::set_clock(std::shared_ptr<Clock> clock) {
+  if (!clock) throw std::invalid_argument("Factory::set_clock: null clock");
+  clock_ = std::move(clock);
+}
+
+Tree Factory::create_tree_from_file(const std::filesystem::path& path, Blackboard::Ptr root_blackboard) const {
+  XmlDocumentSet documents;
+  documents.load_file(path);
+  return TreeBuilder(*this, documents).build(std::move(root_blackboard), path.string());
+}
+
+Tree Factory::create_tree_from_text(std::string_view xml, const std::string& source_name,
+                                    Blackboard::Ptr root_blackboard) const {
+  XmlDocumentSet documents;
+  std::error_code ec;
+  std::filesystem::path cwd = std::filesystem::current_path(ec);
+  documents.load_text(xml, source_name, ec ? std::filesystem::path(".") : cwd);
+  return TreeBuilder(*this, documents).build(std::move(root_blackboard), source_name);
+}
+
+}  // namespace c2f::bt

@@ -1,0 +1,58 @@
+#include "bt/tree.hpp"
+
+namespace c2f::bt {
+
+Tree::Tree() = default;
+Tree::Tree(Tree&&) noexcept = default;
+
+Tree& Tree::operator=(Tree&& other) noexcept {
+  if (this != &other) {
+    if (root_ != nullptr && root_->status() == NodeStatus::kRunning) {
+      try {
+        halt();
+      } catch (...) {
+      }
+    }
+    context_ = std::move(other.context_);
+    owned_nodes_ = std::move(other.owned_nodes_);
+    node_list_ = std::move(other.node_list_);
+    blackboards_ = std::move(other.blackboards_);
+    root_blackboard_ = std::move(other.root_blackboard_);
+    root_ = other.root_;
+    other.root_ = nullptr;
+    main_tree_id_ = std::move(other.main_tree_id_);
+    source_ = std::move(other.source_);
+  }
+  return *this;
+}
+
+Tree::~Tree() {
+  // As BT.CPP: a tree destroyed while running halts its nodes (skills stop the arm).
+  if (root_ != nullptr && root_->status() == NodeStatus::kRunning) {
+    try {
+      halt();
+    } catch (...) {
+    }
+  }
+}
+
+NodeStatus Tree::tick_once() {
+  const NodeStatus s = root_->execute_tick();
+  if (is_completed(s)) root_->reset_status();
+  return s;
+}
+
+void Tree::halt() {
+  if (root_ == nullptr) return;
+  if (root_->status() != NodeStatus::kIdle) root_->halt_node();
+  root_->reset_status();
+}
+
+TreeNode* Tree::find_node(std::string_view path) const {
+  for (TreeNode* n : node_list_) {
+    if (n->path() == path) return n;
+  }
+  return nullptr;
+}
+
+}  // namespace c2f::bt

@@ -1,0 +1,149 @@
+#include "bt/tree_node.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "bt/blackboard_environment.hpp"
+#include "bt/script/program.hpp"
+
+namespace c2f::bt {
+namespace {
+
+const std::shared_ptr<const EnumRegistry>& empty_registry() {
+  static const std::shared_ptr<const EnumRegistry> registry = std::make_shared<const EnumRegistry>();
+  return registry;
+}
+
+}  // namespace
+
+std::string_view to_string(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kAction: return "Action";
+    case NodeKind::kCondition: return "Condition";
+    case NodeKind::kControl: return "Control";
+    case NodeKind::kDecorator: return "Decorator";
+    case NodeKind::kSubTree: return "SubTree";
+  }
+  return "Action";
+}
+
+std::string_view attribute_name(PreCondition c) {
+  switch (c) {
+    case PreCondition::kFailureIf: return "_failureIf";
+    case PreCondition::kSuccessIf: return "_successIf";
+    case PreCondition::kSkipIf: return "_skipIf";
+    case PreCondition::kWhile: return "_while";
+    case PreCondition::kCount: break;
+  }
+  return "";
+}
+
+std::string_view attribute_name(PostCondition c) {
+  switch (c) {
+    case PostCondition::kOnHalted: return "_onHalted";
+    case PostCondition::kOnFailure: return "_onFailure";
+    case PostCondition::kOnSuccess: return "_onSuccess";
+    case PostCondition::kAlways: return "_post";
+    case PostCondition::kCount: break;
+  }
+  return "";
+}
+
+TreeNode::TreeNode(std::string name, NodeConfig config) : name_(std::move(name)), config_(std::move(config)) {
+  if (!config_.blackboard) config_.blackboard = Blackboard::create();
+  if (!config_.enums) config_.enums = empty_registry();
+}
+
+TreeNode::~TreeNode() = default;
+
+NodeStatus TreeNode::execute_tick() {
+  NodeStatus new_status = status_;
+  if (auto pre = check_pre_conditions()) {
+    new_status = *pre;
+  } else {
+    new_status = tick();
+  }
+  if (is_completed(new_status)) run_post_conditions(new_status);
+  // As BT.CPP: a skipped node keeps its status (IDLE) and only reports SKIPPED to its parent.
+  if (new_status != NodeStatus::kSkipped) set_status(new_status);
+  return new_status;
+}
+
+void TreeNode::halt_node() {
+  halt();
+  if (const auto& p = config_.post_conditions[static_cast<std::size_t>(PostCondition::kOnHalted)]) run_script(*p);
+}
+
+void TreeNode::reset_status() {
+  const NodeStatus previous = status_;
+  status_ = NodeStatus::kIdle;
+  if (previous != NodeStatus::kIdle && config_.context != nullptr) {
+    config_.context->notify(*this, previous, NodeStatus::kIdle);
+  }
+}
+
+void TreeNode::set_status(NodeStatus status) {
+  if (status == NodeStatus::kIdle) {
+    throw std::logic_error(fmt::format("node '{}': set_status(IDLE) is not allowed; use reset_status()", path()));
+  }
+  const NodeStatus previous = status_;
+  status_ = status;
+  if (previous != status && config_.context != nullptr) config_.context->notify(*this, previous, status);
+}
+
+double TreeNode::now_s() const {
+  if (config_.context == nullptr) throw std::logic_error(fmt::format("node '{}' has no clock", path()));
+  return config_.context->clock().now_s();
+}
+
+void TreeNode::run_script(const script::Program& program) {
+  BlackboardEnvironment env(*config_.blackboard);
+  program.evaluate(env);
+}
+
+std::optional<NodeStatus> TreeNode::check_pre_conditions() {
+  for (std::size_t i = 0; i < config_.pre_conditions.size(); ++i) {
+    const auto& program = config_.pre_conditions[i];
+    if (!program) continue;
+    const auto id = static_cast<PreCondition>(i);
+    BlackboardEnvironment env(*config_.blackboard);
+    // As BT.CPP checkPreConditions: the conditions apply when the node starts (IDLE); only
+    // `_while` is re-checked while RUNNING, halting the node when it turns false.
+    if (status_ == NodeStatus::kIdle || status_ == NodeStatus::kSkipped) {
+      if (script::truthy(program->evaluate(env))) {
+        if (id == PreCondition::kFailureIf) return NodeStatus::kFailure;
+        if (id == PreCondition::kSuccessIf) return NodeStatus::kSuccess;
+        if (id == PreCondition::kSkipIf) return NodeStatus::kSkipped;
+      } else if (id == PreCondition::kWhile) {
+        return NodeStatus::kSkipped;
+      }
+    } else if (status_ == NodeStatus::kRunning && id == PreCondition::kWhile) {
+      if (!script::truthy(program->evaluate(env))) {
+        halt_node();
+        return NodeStatus::kSkipped;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void TreeNode::run_post_conditions(NodeStatus status) {
+  const auto run = [this](PostCondition c) {
+    if (const auto& p = config_.post_conditions[static_cast<std::size_t>(c)]) run_script(*p);
+  };
+  if (status == NodeStatus::kSuccess) run(PostCondition::kOnSuccess);
+  if (status == NodeStatus::kFailure) run(PostCondition::kOnFailure);
+  run(PostCondition::kAlways);
+}
+
+const PortBinding* TreeNode::binding(std::string_view port) const {
+  const auto it = config_.ports.find(port);
+  return it == config_.ports.end() ? nullptr : &it->second;
+}
+
+void TreeNode::throw_port_error(std::string_view port, std::string_view what) const {
+  throw PortError(fmt::format("node '{}' port '{}': {}", path(), port, what));
+}
+
+}  // namespace c2f::bt
