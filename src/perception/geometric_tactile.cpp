@@ -8,8 +8,8 @@
 namespace c2f::perception {
 
 cv::Point2d tactile_pixel_yz(int row, int col, int n, double dome_radius_m) {
-  const double step = 2.0 * dome_radius_m / (n - 1);
-  return {dome_radius_m - col * step, dome_radius_m - row * step};
+  const double pitch = 2.0 * dome_radius_m / n;
+  return {dome_radius_m - (col + 0.5) * pitch, dome_radius_m - (row + 0.5) * pitch};
 }
 
 void check_tactile_image(const cv::Mat& tactile) {

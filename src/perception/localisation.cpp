@@ -43,8 +43,15 @@ ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration
     }
     corners_T[i] = p->head<2>();
   }
+  // The position is the region's centroid (the object's centre for a prism seen from above,
+  // unlike the bounding rectangle's centre for an irregular footprint).
+  const auto centroid_T = pixel_to_plane(camera, X_TableCamera,
+                                         {blob.centroid_px.x, blob.centroid_px.y}, top_height_m);
+  if (!centroid_T) {
+    throw std::invalid_argument("locate_object: the camera is not above the object's top plane");
+  }
+  const Eigen::Vector2d centre = centroid_T->head<2>();
   // cv::RotatedRect::points lists the corners in order around the rectangle.
-  const Eigen::Vector2d centre = (corners_T[0] + corners_T[1] + corners_T[2] + corners_T[3]) / 4;
   const Eigen::Vector2d side_a = corners_T[1] - corners_T[0];
   const Eigen::Vector2d side_b = corners_T[2] - corners_T[1];
   const bool a_longer = side_a.norm() >= side_b.norm();

@@ -16,8 +16,9 @@
 
 namespace c2f::perception {
 
-/// The object's bounding rectangle on the table: centre, orientation of its long side in
-/// (-pi/2, pi/2], and its size (length >= width), metres.
+/// The object seen from above: its centre (the region's centroid), the orientation of its
+/// bounding rectangle's long side in (-pi/2, pi/2], and the rectangle's size (length >= width),
+/// metres.
 struct ObjectObservation {
   geometry::Pose2 pose;
   double length_m = 0;
@@ -34,9 +35,10 @@ std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& ca
                                               const Eigen::Isometry3d& X_TableCamera,
                                               const Eigen::Vector2d& uv, double plane_height_m);
 
-/// The blob's rectangle as seen on the plane z = `top_height_m`. The contour runs through
-/// boundary pixel centres, so `pixel_growth_px` (1 px by default) is added to the rectangle's
-/// sides to recover the region's full extent. Throws std::invalid_argument when a corner does
+/// The blob seen on the plane z = `top_height_m`. The contour runs through boundary pixel
+/// centres, so `pixel_growth_px` is added to the rectangle's sides to recover the region's full
+/// extent: +1 for an ideal (area-sampling) camera; a renderer that fills every pixel its polygon
+/// touches needs about -1 (the coarse model file stores the value calibrated on its data). Throws std::invalid_argument when a corner does
 /// not reach the plane (the camera is below the top).
 ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration& camera,
                                 const geometry::Pose4& X_TableFlange, double top_height_m,

@@ -40,8 +40,9 @@ class TactileEstimator {
 std::unique_ptr<TactileEstimator> make_tactile_estimator(
     const std::string& name, const std::string& learned_model_path = "models/tactile_posenet.yml");
 
-/// The sensor-frame position (y_S, z_S) of pixel (row, col) in an n x n tactile image of a dome
-/// of radius R: row 0 is z_S = +R, the last row -R; column 0 is y_S = +R, the last column -R.
+/// The sensor-frame position (y_S, z_S) of the centre of pixel (row, col) in an n x n tactile
+/// image of a dome of radius R: the image spans z_S from +R (top edge of row 0) to -R and y_S from
+/// +R (left edge of column 0) to -R, pitch 2R / n (as sim/tactile_renderer.cpp samples it).
 cv::Point2d tactile_pixel_yz(int row, int col, int n, double dome_radius_m);
 
 /// Checks the image is 8-bit single-channel and square; throws std::invalid_argument otherwise.

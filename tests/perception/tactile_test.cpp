@@ -22,10 +22,11 @@ c2f::robot::TactileCalibration calibration() { return {}; }  // R 20 mm, full sc
 TEST(Tactile, PixelGridConvention) {
   const cv::Point2d first = tactile_pixel_yz(0, 0, 64, 0.02);
   const cv::Point2d last = tactile_pixel_yz(63, 63, 64, 0.02);
-  EXPECT_DOUBLE_EQ(first.x, 0.02);   // column 0: y_S = +R
-  EXPECT_DOUBLE_EQ(first.y, 0.02);   // row 0: z_S = +R
-  EXPECT_NEAR(last.x, -0.02, 1e-15);
-  EXPECT_NEAR(last.y, -0.02, 1e-15);
+  const double half_pitch = 0.02 / 64;
+  EXPECT_NEAR(first.x, 0.02 - half_pitch, 1e-15);  // column 0: y_S near +R
+  EXPECT_NEAR(first.y, 0.02 - half_pitch, 1e-15);  // row 0: z_S near +R
+  EXPECT_NEAR(last.x, -0.02 + half_pitch, 1e-15);
+  EXPECT_NEAR(last.y, -0.02 + half_pitch, 1e-15);
 }
 
 TEST(Tactile, NoContactBelowThreshold) {
