@@ -3,13 +3,21 @@ add_executable(c2f
   main.cpp
   registry.cpp
   cmd_version.cpp
+  cmd_db.cpp
+  cmd_validate.cpp
+  cmd_nodes.cpp
+  cmd_run.cpp
+  executor.cpp
+  node_factory.cpp
 )
 set_target_properties(c2f PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(c2f PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(c2f PRIVATE C2F_VERSION="${PROJECT_VERSION}")
 target_link_libraries(c2f PRIVATE
   c2f_bt
+  c2f_db
   CLI11::CLI11
   fmt::fmt
   nlohmann_json::nlohmann_json
+  tinyxml2::tinyxml2
 )

@@ -4,6 +4,10 @@ namespace c2f::app {
 
 void register_all_commands(CLI::App& app, CommandContext& context) {
   add_version_command(app, context);
+  add_db_command(app, context);
+  add_validate_command(app, context);
+  add_nodes_command(app, context);
+  add_run_command(app, context);
 }
 
 }  // namespace c2f::app

@@ -12,5 +12,9 @@ namespace c2f::app {
 void register_all_commands(CLI::App& app, CommandContext& context);
 
 void add_version_command(CLI::App& app, CommandContext& context);
+void add_db_command(CLI::App& app, CommandContext& context);
+void add_validate_command(CLI::App& app, CommandContext& context);
+void add_nodes_command(CLI::App& app, CommandContext& context);
+void add_run_command(CLI::App& app, CommandContext& context);
 
 }  // namespace c2f::app

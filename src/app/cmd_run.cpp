@@ -1,0 +1,127 @@
+// `c2f run TREE --backend none ...`: loads a tree and ticks it with the executor.
+#include <fmt/format.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/executor.hpp"
+#include "app/node_factory.hpp"
+#include "app/registry.hpp"
+#include "app/transition_recorder.hpp"
+#include "bt/console_logger.hpp"
+#include "bt/load_error.hpp"
+
+namespace c2f::app {
+namespace {
+
+struct RunOptions {
+  std::string tree_file;
+  std::string backend = "none";
+  std::int64_t max_ticks = 100000;
+  double tick_ms = 20.0;
+  std::vector<std::string> sets;
+  bool verbose = false;
+  bool json = false;
+};
+
+struct BadInput {
+  std::string message;
+};
+
+/// Splits "KEY=VALUE" at the first '='.
+std::pair<std::string, std::string> parse_set(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw BadInput{fmt::format("--set '{}': expected KEY=VALUE", text)};
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+int run_tree(const RunOptions& o) {
+  if (o.backend != "none") {
+    throw BadInput{fmt::format("--backend '{}': only 'none' is built so far (sim and mg400 are not yet available)",
+                               o.backend)};
+  }
+  if (!(o.tick_ms > 0.0)) throw BadInput{fmt::format("--tick-ms {}: must be > 0", o.tick_ms)};
+  if (o.max_ticks < 0) throw BadInput{fmt::format("--max-ticks {}: must be >= 0", o.max_ticks)};
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (const std::string& s : o.sets) sets.push_back(parse_set(s));
+
+  auto clock = std::make_shared<bt::ManualClock>();
+  const auto factory = make_node_factory(clock);
+  bt::Tree tree = [&] {
+    try {
+      return factory->create_tree_from_file(o.tree_file);
+    } catch (const bt::LoadError& e) {
+      throw BadInput{e.what()};
+    }
+  }();
+  for (const auto& [key, value] : sets) {
+    try {
+      tree.root_blackboard()->set_from_string(key, value);
+    } catch (const std::exception& e) {
+      throw BadInput{fmt::format("--set {}={}: {}", key, value, e.what())};
+    }
+  }
+
+  auto recorder = std::make_shared<TransitionRecorder>();
+  if (o.json) tree.add_observer(recorder);
+  if (o.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(o.json ? stderr : stdout));
+
+  ExecutorOptions options;
+  options.tick_period_s = o.tick_ms / 1000.0;
+  options.max_ticks = o.max_ticks;
+  Executor executor(tree, clock, options);
+  ExecutionResult result;
+  try {
+    result = executor.run();
+  } catch (const std::exception& e) {
+    throw BadInput{fmt::format("{}: error while ticking: {}", o.tree_file, e.what())};
+  }
+
+  const std::string status(bt::to_string(result.status));
+  if (o.json) {
+    nlohmann::ordered_json out;
+    out["status"] = status;
+    out["ticks"] = result.ticks;
+    nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
+    for (const bt::Transition& t : recorder->transitions()) {
+      transitions.push_back({t.time_s, t.path, std::string(bt::to_string(t.previous)), std::string(bt::to_string(t.current))});
+    }
+    out["transitions"] = std::move(transitions);
+    fmt::print("{}\n", out.dump());
+  } else if (result.hit_tick_limit) {
+    fmt::print("{}: still RUNNING after {} ticks (--max-ticks), halted at {:.3f} s\n", status, result.ticks,
+               result.end_time_s);
+  } else {
+    fmt::print("{} after {} ticks ({:.3f} s)\n", status, result.ticks, result.end_time_s);
+  }
+  return result.status == bt::NodeStatus::kSuccess ? kExitSuccess : kExitTaskFailed;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, CommandContext& context) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Tick a behaviour tree until it stops RUNNING");
+  cmd->add_option("tree", o->tree_file, "Behaviour-tree XML file")->required();
+  cmd->add_option("--backend", o->backend, "none (built-in and Scripted nodes only); sim, mg400 later")
+      ->capture_default_str();
+  cmd->add_option("--max-ticks", o->max_ticks, "Stop (and halt the tree) after N ticks")->capture_default_str();
+  cmd->add_option("--tick-ms", o->tick_ms, "Clock advance per tick, in ms (50 Hz default)")->capture_default_str();
+  cmd->add_option("--set", o->sets, "KEY=VALUE: write a root blackboard entry before the first tick");
+  cmd->add_flag("--verbose", o->verbose, "Print every transition: time, path, previous -> new");
+  cmd->add_flag("--json", o->json, "Print {\"status\", \"ticks\", \"transitions\": [[t_s, path, prev, new], ...]}");
+  cmd->callback([o, &context] {
+    try {
+      context.exit_code = run_tree(*o);
+    } catch (const BadInput& e) {
+      fmt::print(stderr, "{}\n", e.message);
+      context.exit_code = kExitBadInput;
+    }
+  });
+}
+
+}  // namespace c2f::app

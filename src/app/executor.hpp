@@ -1,0 +1,57 @@
+#pragma once
+// The tick loop of `c2f run` (DESIGN.md §8): tick, let the backend advance its world by one
+// period, advance the clock, repeat until the root stops RUNNING or the tick budget is spent.
+// Backends plug in through the between-ticks hook: `none` has none; `sim` steps its world by
+// the period there (and may pace it to wall-clock time).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "bt/clock.hpp"
+#include "bt/node_status.hpp"
+#include "bt/tree.hpp"
+
+namespace c2f::app {
+
+struct ExecutorOptions {
+  /// Time between ticks in the backend's clock (50 Hz by default). Must be > 0.
+  double tick_period_s = 0.02;
+  /// Stop after this many ticks even if still RUNNING; nullopt: no limit.
+  std::optional<std::int64_t> max_ticks;
+  /// Halt the tree when the loop stops with the root still RUNNING (stops skills, arms).
+  bool halt_if_running = true;
+};
+
+struct ExecutionResult {
+  /// The root's status returned by the last tick (IDLE if no tick happened).
+  bt::NodeStatus status = bt::NodeStatus::kIdle;
+  std::int64_t ticks = 0;
+  /// The clock after the last tick.
+  double end_time_s = 0.0;
+  /// True when the loop ended because of max_ticks with the root still RUNNING.
+  bool hit_tick_limit = false;
+};
+
+/// Called between two ticks with the period the clock is about to advance by.
+using BetweenTicksHook = std::function<void(double period_s)>;
+
+class Executor {
+ public:
+  /// `clock` is the tree's clock, advanced by the period between ticks; the tree must use it.
+  Executor(bt::Tree& tree, std::shared_ptr<bt::ManualClock> clock, ExecutorOptions options);
+
+  void set_between_ticks(BetweenTicksHook hook) { between_ticks_ = std::move(hook); }
+
+  /// Runs the loop. Exceptions from nodes (PortError, ScriptError, ...) propagate after the
+  /// tree has been halted.
+  ExecutionResult run();
+
+ private:
+  bt::Tree& tree_;
+  std::shared_ptr<bt::ManualClock> clock_;
+  ExecutorOptions options_;
+  BetweenTicksHook between_ticks_;
+};
+
+}  // namespace c2f::app
