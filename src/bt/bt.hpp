@@ -2,6 +2,7 @@
 // The behaviour-tree engine's public API in one include.
 #include "bt/action_node.hpp"
 #include "bt/blackboard.hpp"
+#include "bt/builtin_nodes.hpp"
 #include "bt/clock.hpp"
 #include "bt/console_logger.hpp"
 #include "bt/control_node.hpp"
