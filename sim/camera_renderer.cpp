@@ -90,21 +90,12 @@ class Painter {
 }  // namespace
 
 cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
-                      const Eigen::Isometry3d& X_TableCamera, const CameraRenderOptions& options,
-                      std::mt19937_64& rng) {
-  double gain = 1.0;
-  Eigen::Vector3d light(0.25, 0.15, 1.0);
-  if (options.lighting_variation > 0) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    gain += options.lighting_variation * u(rng);
-    light.x() += 2 * options.lighting_variation * u(rng);
-    light.y() += 2 * options.lighting_variation * u(rng);
-  }
-  light.normalize();
+                      const Eigen::Isometry3d& X_TableCamera, const Lighting& lighting) {
+  const double gain = lighting.gain;
+  const Eigen::Vector3d light = lighting.direction_T.normalized();
   const Eigen::Isometry3d X_CT = X_TableCamera.inverse();
   const Eigen::Vector3d p_TC = X_TableCamera.translation();
   cv::Mat image(K.height_px, K.width_px, CV_8UC3, cv::Scalar(40 * gain, 42 * gain, 45 * gain));  // floor
-  Painter painter(K, X_CT, p_TC, light, gain);
   const TableSpec& t = cell.table;
   // The table top is drawn first (it is below everything on it), then the solids by depth.
   {
@@ -113,6 +104,7 @@ cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsic
                    {0, 0, 1}, t.colour);
     table.paint(image);
   }
+  Painter painter(K, X_CT, p_TC, light, gain);
   for (const Wall& w : cell.walls) {
     Eigen::Isometry3d X_TW = Eigen::Isometry3d::Identity();
     X_TW.translate(Eigen::Vector3d(w.pose.x_m, w.pose.y_m, 0));
@@ -121,14 +113,35 @@ cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsic
   }
   for (const ObjectState& o : cell.objects) painter.add_solid(o.spec, o.X_TableObject, 40);
   painter.paint(image);
-  if (options.noise_sigma > 0) {
-    cv::Mat noise(image.size(), CV_16SC3);
-    cv::RNG cv_rng(rng());
-    cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, options.noise_sigma);
-    cv::Mat out;
-    cv::add(image, noise, out, cv::noArray(), CV_8UC3);
-    return out;
+  return image;
+}
+
+CameraRenderer::CameraRenderer(CameraRenderOptions options, std::uint64_t seed) : options_(options), rng_(seed) {}
+
+cv::Mat CameraRenderer::render(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
+                               const Eigen::Isometry3d& X_TableCamera) {
+  Lighting lighting;
+  if (options_.lighting_variation > 0) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    lighting.gain += options_.lighting_variation * u(rng_);
+    lighting.direction_T.x() += 2 * options_.lighting_variation * u(rng_);
+    lighting.direction_T.y() += 2 * options_.lighting_variation * u(rng_);
   }
+  cv::Mat image = render_camera(cell, K, X_TableCamera, lighting);
+  if (options_.noise_sigma <= 0) return image;
+  const cv::Size bank_size(K.width_px + kBankMargin, K.height_px + kBankMargin);
+  if (noise_up_.size() != bank_size) {
+    cv::Mat noise(bank_size, CV_32FC3);
+    cv::RNG cv_rng(rng_());
+    cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sigma);
+    cv::Mat up = cv::max(noise, 0.0), down = cv::max(-noise, 0.0);
+    up.convertTo(noise_up_, CV_8UC3);
+    down.convertTo(noise_down_, CV_8UC3);
+  }
+  std::uniform_int_distribution<int> offset(0, kBankMargin - 1);
+  const cv::Rect roi(offset(rng_), offset(rng_), K.width_px, K.height_px);
+  cv::add(image, noise_up_(roi), image);
+  cv::subtract(image, noise_down_(roi), image);
   return image;
 }
 

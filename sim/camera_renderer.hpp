@@ -16,10 +16,30 @@ struct CameraRenderOptions {
   double lighting_variation = 0.08; ///< relative gain and light-direction jitter per image
 };
 
-/// Renders the BGR image of camera pose `X_TableCamera` (OpenCV camera frame: z along the
-/// optical axis). Draws from `rng` for lighting and noise (nothing when both are 0).
+/// A directional light (table frame, toward the light) and an overall gain.
+struct Lighting {
+  double gain = 1.0;
+  Eigen::Vector3d direction_T{0.25, 0.15, 1.0};
+};
+
+/// The noiseless BGR image of camera pose `X_TableCamera` (OpenCV camera frame: z along the
+/// optical axis, pixel coordinates as geometry::project gives them).
 cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
-                      const Eigen::Isometry3d& X_TableCamera, const CameraRenderOptions& options,
-                      std::mt19937_64& rng);
+                      const Eigen::Isometry3d& X_TableCamera, const Lighting& lighting = {});
+
+/// Renders with seeded lighting variation and pixel noise. The noise comes from a bank of
+/// Gaussian noise drawn once (seeded), read at a random offset per image: cheap per image.
+class CameraRenderer {
+ public:
+  CameraRenderer(CameraRenderOptions options, std::uint64_t seed);
+  cv::Mat render(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
+                 const Eigen::Isometry3d& X_TableCamera);
+
+ private:
+  static constexpr int kBankMargin = 64;
+  CameraRenderOptions options_;
+  std::mt19937_64 rng_;
+  cv::Mat noise_up_, noise_down_;  ///< positive and negative parts, 8-bit, image + margin
+};
 
 }  // namespace c2f::sim

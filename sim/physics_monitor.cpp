@@ -27,7 +27,7 @@ std::string check_physics(const World& world, const PhysicsLimits& limits) {
   }
   const ContactStats& s = world.contact_stats();
   if (s.max_penetration_m > limits.max_penetration_m)
-    return fmt::format("deep interpenetration of {} ({:.1f} mm > {:.1f} mm)", s.deepest_pair, m_to_mm(s.max_penetration_m),
+    return fmt::format("deep interpenetration of {} ({:.1f} mm > {:.1f} mm)", s.deepest_pair(), m_to_mm(s.max_penetration_m),
                        m_to_mm(limits.max_penetration_m));
   if (s.max_sensor_penetration_m > limits.max_sensor_penetration_m)
     return fmt::format("the tactile dome is pressed {:.1f} mm into an object (limit {:.1f} mm)", m_to_mm(s.max_sensor_penetration_m),

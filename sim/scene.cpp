@@ -208,7 +208,7 @@ Scene load_scene(const std::string& path) {
   const XmlSource src{path};
   const XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "Scene") src.fail(*root, "", "expected root element <Scene>");
-  check_attributes(src, *root, {"name", "seed", "step_ms"});
+  check_attributes(src, *root, {"name", "seed", "step_ms", "solver_iterations"});
   Scene s;
   s.path = path;
   s.name = text_attr(*root, "name").value_or(std::filesystem::path(path).stem().string());
@@ -218,6 +218,8 @@ Scene load_scene(const std::string& path) {
   const double step_ms = number_attr(src, *root, "step_ms", 1);
   if (step_ms < 0.1 || step_ms > 10) src.fail(*root, "step_ms", "must be in [0.1, 10] ms");
   s.step_s = step_ms * 1e-3;
+  s.solver_iterations = int_attr(src, *root, "solver_iterations", s.solver_iterations);
+  if (s.solver_iterations < 1 || s.solver_iterations > 500) src.fail(*root, "solver_iterations", "must be 1..500");
 
   const XMLElement* cat = root->FirstChildElement("Catalogue");
   const std::string cat_path = cat ? resolve(path, required_text(src, *cat, "path"))

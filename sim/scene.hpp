@@ -82,6 +82,8 @@ struct Scene {
   std::string name;
   std::uint64_t seed = 1;
   double step_s = 0.001;
+  /// Iterations of ODE's quick-step solver per step.
+  int solver_iterations = 20;
   Catalogue catalogue;
   TableSpec table;
   std::vector<SceneObject> objects;

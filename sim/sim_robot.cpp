@@ -11,7 +11,7 @@ SimRobot::SimRobot(Scene scene, const std::vector<PlacedObject>& objects, std::u
     : scene_(std::move(scene)),
       world_(std::make_unique<World>(scene_, objects)),
       arm_(scene_.arm, scene_.arm.home),
-      camera_rng_(seed ^ 0x9e3779b97f4a7c15ULL),
+      camera_renderer_({scene_.camera.noise_sigma, scene_.camera.lighting_variation}, seed ^ 0x9e3779b97f4a7c15ULL),
       tactile_rng_(seed ^ 0xc2b2ae3d27d4eb4fULL) {
   world_->set_end_effector_motion(arm_.pose(), arm_.pose());
 }
@@ -50,8 +50,7 @@ robot::TactileCalibration SimRobot::tactile_calibration() const {
 cv::Mat SimRobot::camera_image() {
   const robot::CameraCalibration cal = camera_calibration();
   const Eigen::Isometry3d X_TC = geometry::to_isometry(arm_.pose()) * cal.X_FlangeCamera;
-  return render_camera(world_->snapshot(), cal.intrinsics, X_TC,
-                       {scene_.camera.noise_sigma, scene_.camera.lighting_variation}, camera_rng_);
+  return camera_renderer_.render(world_->snapshot(), cal.intrinsics, X_TC);
 }
 
 namespace {

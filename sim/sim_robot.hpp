@@ -58,7 +58,8 @@ class SimRobot final : public robot::Robot {
   Scene scene_;
   std::unique_ptr<World> world_;
   Arm arm_;
-  std::mt19937_64 camera_rng_, tactile_rng_;
+  CameraRenderer camera_renderer_;
+  std::mt19937_64 tactile_rng_;
   std::string fault_;
 };
 

@@ -67,9 +67,16 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
   dWorldSetGravity(world_, 0, 0, -9.81);
   dWorldSetERP(world_, 0.2);
   dWorldSetCFM(world_, 1e-6);
-  dWorldSetQuickStepNumIterations(world_, 20);
+  dWorldSetQuickStepNumIterations(world_, scene.solver_iterations);
   dWorldSetContactSurfaceLayer(world_, 0.0002);
   dWorldSetContactMaxCorrectingVel(world_, 0.5);
+  // Objects at rest sleep (ODE auto-disable) until something touches them: a resting object
+  // costs no solver time, and it cannot creep.
+  dWorldSetAutoDisableFlag(world_, 1);
+  dWorldSetAutoDisableLinearThreshold(world_, 0.001);
+  dWorldSetAutoDisableAngularThreshold(world_, 0.01);
+  dWorldSetAutoDisableSteps(world_, 100);
+  dWorldSetAutoDisableTime(world_, 0);
   space_ = dSimpleSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
 
@@ -160,6 +167,7 @@ void World::add_object(const PlacedObject& placed, int index) {
   dBodySetMass(b->body, &m);
   dGeomSetBody(b->geom, b->body);
   dGeomSetData(b->geom, &b->tag);
+  names_.push_back(b->name);
   objects_.push_back(std::move(b));
   set_object_pose(static_cast<std::size_t>(index), placed.pose);
 }
@@ -259,10 +267,8 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
       ++stats_.sensor_contacts;
     } else if (cg[i].depth > stats_.max_penetration_m) {
       stats_.max_penetration_m = cg[i].depth;
-      stats_.deepest_pair = fmt::format("'{}' and {}", oa.name,
-                                        tb->kind == Kind::kTable ? "the table"
-                                        : tb->kind == Kind::kWall ? "a wall"
-                                                                  : "'" + objects_[static_cast<std::size_t>(tb->object_index)]->name + "'");
+      stats_.deepest_object = ta->object_index;
+      stats_.deepest_other = tb->kind == Kind::kTable ? -1 : tb->kind == Kind::kWall ? -2 : tb->object_index;
     }
     // Slip-aligned friction: the first friction direction along the relative sliding velocity.
     dVector3 va{0, 0, 0, 0}, vb{0, 0, 0, 0};
@@ -287,8 +293,17 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
   }
 }
 
+std::string ContactStats::deepest_pair() const {
+  if (deepest_object < 0 || names == nullptr) return {};
+  const std::string other = deepest_other == -1   ? "the table"
+                            : deepest_other == -2 ? "a wall"
+                                                  : "'" + (*names)[static_cast<std::size_t>(deepest_other)] + "'";
+  return fmt::format("'{}' and {}", (*names)[static_cast<std::size_t>(deepest_object)], other);
+}
+
 void World::step() {
   stats_ = ContactStats{};
+  stats_.names = &names_;
   feedback_count_ = 0;
   dSpaceCollide(space_, this, &World::near_callback);
   // ODE's quick step reorders constraints with its process-wide generator: reseed it per step

@@ -24,7 +24,12 @@ void ensure_ode_initialised();
 struct ContactStats {
   /// Deepest penetration among object/table/wall/object contacts (metres).
   double max_penetration_m = 0;
-  std::string deepest_pair;
+  /// Which pair: "'cuboid' and the table" (empty when there was no such contact).
+  std::string deepest_pair() const;
+  int deepest_object = -1;
+  /// -1 table, -2 wall, else an object index.
+  int deepest_other = -1;
+  std::vector<std::string> const* names = nullptr;
   /// Deepest penetration of the dome into an object (metres).
   double max_sensor_penetration_m = 0;
   int sensor_contacts = 0;
@@ -104,6 +109,7 @@ class World {
   dJointGroupID contacts_ = nullptr;
   dBodyID sensor_body_ = nullptr;
   std::vector<std::unique_ptr<Body>> objects_;
+  std::vector<std::string> names_;
   std::vector<std::unique_ptr<GeomTag>> static_tags_;
   GeomTag table_tag_{Kind::kTable, -1};
   GeomTag sensor_tag_{Kind::kSensor, -1};
