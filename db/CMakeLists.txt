@@ -13,6 +13,7 @@ add_library(c2f_db
   stats.cpp
   tables.cpp
   export.cpp
+  json.cpp
   plot_trial.cpp
   timeline.cpp)
 target_include_directories(c2f_db PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

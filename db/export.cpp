@@ -15,8 +15,11 @@ std::string select_sql(const std::string& table) {
   }
   if (table == "runs") return "SELECT * FROM runs WHERE (?1 IS NULL OR id = ?1) ORDER BY id";
   if (table == "trials") return "SELECT * FROM trials WHERE (?1 IS NULL OR run_id = ?1) ORDER BY id";
+  if (table == "table2" || table == "table3") {
+    return fmt::format("SELECT * FROM {} WHERE (?1 IS NULL OR run_id = ?1) ORDER BY trial_id", table);
+  }
   if (table.starts_with("table")) {
-    return fmt::format("SELECT * FROM {} WHERE (?1 IS NULL OR run_id = ?1)", table);
+    return fmt::format("SELECT * FROM {} WHERE (?1 IS NULL OR run_id = ?1) ORDER BY 1, 2", table);
   }
   return fmt::format(
       "SELECT * FROM {} WHERE (?1 IS NULL OR trial_id IN (SELECT id FROM trials WHERE run_id = ?1)) "

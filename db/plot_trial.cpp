@@ -21,15 +21,22 @@ const cv::Scalar kGridGrey(228, 228, 228);
 const cv::Scalar kPathGrey(150, 150, 150);
 const cv::Scalar kTargetColour(0, 140, 255);  // orange
 
-/// World (mm) → pixel mapping of a square view.
+/// World (mm) → pixel mapping: the square [x_min, x_min + span] × [y_min, y_min + span] mm
+/// onto the pixel square whose lower-left corner is (left_px, bottom_px).
 struct View {
-  double x_min_mm = 0.0, y_min_mm = 0.0, scale_px_per_mm = 1.0;
-  int size_px = 600, margin_px = 30;
+  double x_min_mm = 0.0, y_min_mm = 0.0, span_mm = 100.0, scale_px_per_mm = 1.0;
+  int left_px = 0, bottom_px = 0;
   cv::Point to_pixel(double x_mm, double y_mm) const {
-    return {static_cast<int>(std::lround(margin_px + (x_mm - x_min_mm) * scale_px_per_mm)),
-            static_cast<int>(std::lround(size_px - margin_px - (y_mm - y_min_mm) * scale_px_per_mm))};
+    return {static_cast<int>(std::lround(left_px + (x_mm - x_min_mm) * scale_px_per_mm)),
+            static_cast<int>(std::lround(bottom_px - (y_mm - y_min_mm) * scale_px_per_mm))};
   }
 };
+
+/// Heights of the title band above the plot and of the legend band below it.
+double font_scale_for(int size_px) { return std::max(0.3, size_px / 1200.0); }
+int line_px(int size_px) { return std::max(10, static_cast<int>(30 * font_scale_for(size_px) * 1.6)); }
+int header_px(int size_px) { return 2 * line_px(size_px) + 8; }
+int footer_px(int size_px) { return std::max(14, size_px / 24); }
 
 std::vector<std::pair<double, double>> outline_at(const Outline& outline, const PlanarPoseMm& pose) {
   const double theta = pose.theta_deg * std::numbers::pi / 180.0;
@@ -74,17 +81,20 @@ View fit_view(const TrialRow& trial, const std::vector<Sample>& samples, int siz
   }
   if (x_min > x_max) x_min = x_max = y_min = y_max = 0.0;
   const double span = std::max({x_max - x_min, y_max - y_min, 60.0}) * 1.1;
+  const int margin_px = std::max(8, size_px / 40);
+  const int side_px = size_px - header_px(size_px) - footer_px(size_px) - margin_px;
   View view;
-  view.size_px = size_px;
-  view.margin_px = std::max(12, size_px / 20);
-  view.scale_px_per_mm = (size_px - 2.0 * view.margin_px) / span;
+  view.span_mm = span;
+  view.scale_px_per_mm = side_px / span;
+  view.left_px = (size_px - side_px) / 2;
+  view.bottom_px = header_px(size_px) + side_px;
   view.x_min_mm = 0.5 * (x_min + x_max) - 0.5 * span;
   view.y_min_mm = 0.5 * (y_min + y_max) - 0.5 * span;
   return view;
 }
 
 void draw_grid(cv::Mat& image, const View& view, double font_scale) {
-  const double span_mm = (view.size_px - 2.0 * view.margin_px) / view.scale_px_per_mm;
+  const double span_mm = view.span_mm;
   double step_mm = 10.0;
   for (const double candidate : {10.0, 20.0, 50.0, 100.0, 200.0, 500.0}) {
     step_mm = candidate;
@@ -93,12 +103,12 @@ void draw_grid(cv::Mat& image, const View& view, double font_scale) {
   const double x_end = view.x_min_mm + span_mm, y_end = view.y_min_mm + span_mm;
   for (double x = std::ceil(view.x_min_mm / step_mm) * step_mm; x <= x_end; x += step_mm) {
     cv::line(image, view.to_pixel(x, view.y_min_mm), view.to_pixel(x, y_end), kGridGrey, 1);
-    cv::putText(image, fmt::format("{:.0f}", x), view.to_pixel(x, view.y_min_mm) + cv::Point(2, -3),
+    cv::putText(image, fmt::format("{:.0f}", x + 0.0), view.to_pixel(x, view.y_min_mm) + cv::Point(2, -3),
                 cv::FONT_HERSHEY_SIMPLEX, font_scale * 0.8, kPathGrey, 1, cv::LINE_AA);
   }
   for (double y = std::ceil(view.y_min_mm / step_mm) * step_mm; y <= y_end; y += step_mm) {
     cv::line(image, view.to_pixel(view.x_min_mm, y), view.to_pixel(x_end, y), kGridGrey, 1);
-    cv::putText(image, fmt::format("{:.0f}", y), view.to_pixel(view.x_min_mm, y) + cv::Point(2, -3),
+    cv::putText(image, fmt::format("{:.0f}", y + 0.0), view.to_pixel(view.x_min_mm, y) + cv::Point(2, -3),
                 cv::FONT_HERSHEY_SIMPLEX, font_scale * 0.8, kPathGrey, 1, cv::LINE_AA);
   }
 }
@@ -127,7 +137,7 @@ cv::Mat render_trial(const TrialRow& trial, const std::vector<Sample>& samples, 
   size_px = std::max(size_px, 120);
   cv::Mat image(size_px, size_px, CV_8UC3, kWhite);
   const View view = fit_view(trial, samples, size_px);
-  const double font_scale = size_px / 1200.0;
+  const double font_scale = font_scale_for(size_px);
   draw_grid(image, view, font_scale);
   const Outline& outline = trial.info.outline_mm;
 
@@ -166,30 +176,33 @@ cv::Mat render_trial(const TrialRow& trial, const std::vector<Sample>& samples, 
     if (cv::norm(b - a) < min_step_px && sample.stage == from->stage) continue;
     if (a != b) {
       const double tip = std::min(0.5, 8.0 / std::max(1.0, cv::norm(b - a)));
-      cv::arrowedLine(image, a, b, stage_colour(sample.stage), std::max(1, size_px / 400), cv::LINE_AA, 0, tip);
+      cv::arrowedLine(image, a, b, stage_colour(sample.stage), std::max(1, size_px / 300), cv::LINE_AA, 0, tip);
     }
     from = &sample;
   }
 
-  const int line_px = std::max(10, static_cast<int>(30 * font_scale * 1.6));
+  const int line_height_px = line_px(size_px);
   const std::string title = fmt::format("trial {} ({}#{}): {} {} {}", trial.id, trial.run_id,
                                         trial.info.trial_index, trial.info.object, trial.info.method,
                                         to_string(trial.result.status));
-  cv::putText(image, title, {6, line_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale * 1.1, kBlack, 1, cv::LINE_AA);
-  cv::putText(image, error_text(trial.result), {6, 2 * line_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale, kBlack, 1,
+  cv::putText(image, title, {6, line_height_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale * 1.1, kBlack, 1, cv::LINE_AA);
+  cv::putText(image, error_text(trial.result), {6, 2 * line_height_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale, kBlack, 1,
               cv::LINE_AA);
   if (samples.empty()) {
-    cv::putText(image, "no trajectory samples", {6, 3 * line_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale,
+    cv::putText(image, "no trajectory samples", {6, 3 * line_height_px}, cv::FONT_HERSHEY_SIMPLEX, font_scale,
                 cv::Scalar(0, 0, 200), 1, cv::LINE_AA);
   }
   // Legend, bottom right.
-  int x = size_px - static_cast<int>(size_px * 0.42);
-  const int y = size_px - 6;
+  const double legend_scale = std::max(0.3, font_scale * 0.9);
+  int baseline = 0;
+  const int swatch_px = std::max(10, size_px / 30);
+  const int item_px = swatch_px + 6 + cv::getTextSize("stage 3", cv::FONT_HERSHEY_SIMPLEX, legend_scale, 1, &baseline).width + 8;
+  int x = size_px - 3 * item_px - 4;
+  const int y = size_px - footer_px(size_px) / 3;
   for (const auto& [stage, label] : {std::pair{1, "stage 1"}, {2, "stage 2"}, {3, "stage 3"}}) {
-    cv::line(image, {x, y - line_px / 3}, {x + line_px, y - line_px / 3}, stage_colour(stage), 2);
-    cv::putText(image, label, {x + line_px + 3, y}, cv::FONT_HERSHEY_SIMPLEX, font_scale * 0.9, kBlack, 1,
-                cv::LINE_AA);
-    x += static_cast<int>(size_px * 0.14);
+    cv::line(image, {x, y - swatch_px / 3}, {x + swatch_px, y - swatch_px / 3}, stage_colour(stage), 2);
+    cv::putText(image, label, {x + swatch_px + 4, y}, cv::FONT_HERSHEY_SIMPLEX, legend_scale, kBlack, 1, cv::LINE_AA);
+    x += item_px;
   }
   return image;
 }

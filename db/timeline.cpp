@@ -113,7 +113,7 @@ cv::Mat render_timeline(const std::vector<TransitionRow>& transitions, double en
       cv::rectangle(image, cv::Rect(x0, top + 3, x1 - x0, kRowPx - 6), status_colour(interval.status), cv::FILLED);
     }
   }
-  cv::putText(image, "time (s)", {plot_right - 60, axis_y + 30}, cv::FONT_HERSHEY_SIMPLEX, kFont, kBlack, 1,
+  cv::putText(image, "time (s)", {6, axis_y + 17}, cv::FONT_HERSHEY_SIMPLEX, kFont, kBlack, 1,
               cv::LINE_AA);
   return image;
 }

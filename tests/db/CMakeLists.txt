@@ -1,0 +1,22 @@
+add_executable(db_test
+  stats_test.cpp
+  database_test.cpp
+  logger_test.cpp
+  queries_test.cpp
+  pictures_test.cpp
+  reliability_test.cpp
+  cli_test.cpp
+  example_db.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/cmd_db.cpp)
+target_include_directories(db_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(db_test PRIVATE c2f_db fmt::fmt CLI11::CLI11 GTest::gtest_main)
+gtest_discover_tests(db_test DISCOVERY_TIMEOUT 30)
+
+# `db_cli`: the db subcommand alone, for trying the queries without the whole c2f.
+add_executable(db_cli db_cli_main.cpp ${PROJECT_SOURCE_DIR}/src/app/cmd_db.cpp)
+target_include_directories(db_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(db_cli PRIVATE c2f_db fmt::fmt CLI11::CLI11)
+
+# `db_example`: writes the tests' example database to a file (for the README's examples).
+add_executable(db_example db_example_main.cpp example_db.cpp)
+target_link_libraries(db_example PRIVATE c2f_db fmt::fmt GTest::gtest)
