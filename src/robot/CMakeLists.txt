@@ -1,4 +1,32 @@
-# The Robot interface (header only for now); the MG400 backend joins this target later.
+# The Robot interface (header only): what skills see of any backend.
 add_library(c2f_robot INTERFACE)
 target_include_directories(c2f_robot INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(c2f_robot INTERFACE c2f_geometry opencv_core)
+
+# Cameras of the real cell: VideoCapture sources, calibration files, TacTip preprocessing and
+# the real-to-sim dnn model, the ArUco ground-truth tracker.
+# opencv_dnn and opencv_calib3d come with libopencv-dev; OpenCVModules.cmake defines their
+# imported targets even though the top-level find_package does not list them.
+add_library(c2f_robot_camera STATIC
+  camera/video_source.cpp
+  camera/camera_file.cpp
+  camera/eye_in_hand_camera.cpp
+  camera/tactip_preprocess.cpp
+  camera/real_to_sim_model.cpp
+  camera/tactip_sensor.cpp
+  camera/aruco_tracker.cpp
+)
+target_link_libraries(c2f_robot_camera PUBLIC c2f_robot c2f_geometry opencv_core opencv_imgproc opencv_videoio
+  opencv_calib3d opencv_dnn opencv_aruco Eigen3::Eigen PRIVATE fmt::fmt)
+
+# The Dobot MG400 backend over TCP/IP (POSIX sockets, no extra dependency).
+find_package(Threads REQUIRED)
+add_library(c2f_mg400 STATIC
+  mg400/protocol.cpp
+  mg400/feedback_packet.cpp
+  mg400/tcp_socket.cpp
+  mg400/mg400_client.cpp
+  mg400/safety.cpp
+  mg400/mg400_robot.cpp
+)
+target_link_libraries(c2f_mg400 PUBLIC c2f_robot c2f_robot_camera c2f_geometry Threads::Threads PRIVATE fmt::fmt)
