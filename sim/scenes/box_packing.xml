@@ -4,7 +4,7 @@
      across their flats = 157 mm, about 10 mm to spare per gap); its opening faces the robot (-x). -->
 <Scene name="box_packing" seed="1" step_ms="1">
   <Catalogue path="../objects.xml"/>
-  <Table x_min_mm="120" x_max_mm="480" y_min_mm="-200" y_max_mm="200" friction="0.5" colour="#d7dbdd"/>
+  <Table x_min_mm="40" x_max_mm="520" y_min_mm="-260" y_max_mm="260" friction="0.5" colour="#d7dbdd"/>
   <Object type="cuboid"  x_mm="245..255" y_mm="-95..-85" theta_deg="-15..15"/>
   <Object type="hexagon" x_mm="225..235" y_mm="-5..5"    theta_deg="-15..15"/>
   <Object type="octagon" x_mm="245..255" y_mm="85..95"   theta_deg="-15..15"/>

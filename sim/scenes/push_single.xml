@@ -4,7 +4,7 @@
      Table frame = MG400 base frame in x, y; the work area is in front of the robot. -->
 <Scene name="push_single" seed="1" step_ms="1">
   <Catalogue path="../objects.xml"/>
-  <Table x_min_mm="120" x_max_mm="480" y_min_mm="-200" y_max_mm="200" friction="0.5" colour="#d7dbdd"/>
+  <Table x_min_mm="40" x_max_mm="520" y_min_mm="-260" y_max_mm="260" friction="0.5" colour="#d7dbdd"/>
   <!-- Select another object with `c2f scene ... --object NAME` or set_object_type(). -->
   <Object type="cuboid" x_mm="270" y_mm="0" theta_deg="0"/>
   <InitialPose name="left"   pose="270;70;0"/>

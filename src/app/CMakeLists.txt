@@ -5,6 +5,7 @@ add_executable(c2f
   cmd_version.cpp
   cmd_db.cpp
   cmd_validate.cpp
+  cmd_scene.cpp
   cmd_nodes.cpp
   cmd_run.cpp
   executor.cpp

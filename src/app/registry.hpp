@@ -16,5 +16,6 @@ void add_db_command(CLI::App& app, CommandContext& context);
 void add_validate_command(CLI::App& app, CommandContext& context);
 void add_nodes_command(CLI::App& app, CommandContext& context);
 void add_run_command(CLI::App& app, CommandContext& context);
+void add_scene_command(CLI::App& app, CommandContext& context);
 
 }  // namespace c2f::app
