@@ -3,3 +3,6 @@
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE c2f_sim benchmark::benchmark_main)
 target_compile_definitions(sim_bench PRIVATE C2F_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(db_bench db_bench.cpp)
+target_link_libraries(db_bench PRIVATE c2f_db fmt::fmt benchmark::benchmark_main)

@@ -52,6 +52,12 @@ Statement& Statement::bind(int index, std::string_view value) {
   return *this;
 }
 
+Statement& Statement::bind_static(int index, std::string_view value) {
+  const int code = sqlite3_bind_text64(statement_, index, value.data(), value.size(), SQLITE_STATIC, SQLITE_UTF8);
+  if (code != SQLITE_OK) fail(code, "bind");
+  return *this;
+}
+
 Statement& Statement::bind_null(int index) {
   if (const int code = sqlite3_bind_null(statement_, index); code != SQLITE_OK) fail(code, "bind");
   return *this;

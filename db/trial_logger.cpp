@@ -158,6 +158,10 @@ void TrialLogger::log_transition(const TransitionRow& row) {
   if (trial_open_) buffer_.transitions.push_back(row); else ++dropped_rows_;
 }
 
+void TrialLogger::log_transition(TransitionRow&& row) {
+  if (trial_open_) buffer_.transitions.push_back(std::move(row)); else ++dropped_rows_;
+}
+
 void TrialLogger::log_skill_event(const SkillEvent& event) {
   if (trial_open_) buffer_.skill_events.push_back(event); else ++dropped_rows_;
 }
@@ -210,7 +214,8 @@ std::int64_t TrialLogger::write_buffer(const TrialResult& result) {
   std::int64_t seq = 0;
   for (const TransitionRow& row : buffer_.transitions) {
     transition.bind(1, trial_id).bind(2, seq++).bind(3, row.time_s).bind(4, static_cast<std::int64_t>(row.uid));
-    transition.bind(5, row.path).bind(6, row.type).bind(7, row.previous).bind(8, row.current);
+    transition.bind_static(5, row.path).bind_static(6, row.type).bind_static(7, row.previous);
+    transition.bind_static(8, row.current);
     transition.run();
   }
   Statement& skill = statements_[kSkillEvent];

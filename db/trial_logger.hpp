@@ -57,6 +57,7 @@ class TrialLogger {
   void begin_trial(const TrialInfo& info);
   bool trial_open() const { return trial_open_; }
   void log_transition(const TransitionRow& row);
+  void log_transition(TransitionRow&& row);
   void log_skill_event(const SkillEvent& event);
   void log_localisation(const Localisation& localisation);
   void log_sample(const Sample& sample);
