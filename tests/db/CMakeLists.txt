@@ -20,3 +20,8 @@ target_link_libraries(db_cli PRIVATE c2f_db fmt::fmt CLI11::CLI11)
 # `db_example`: writes the tests' example database to a file (for the README's examples).
 add_executable(db_example db_example_main.cpp example_db.cpp)
 target_link_libraries(db_example PRIVATE c2f_db fmt::fmt GTest::gtest)
+
+# The engine adapter, when c2f_db is built with it (db/CMakeLists.txt).
+if(TARGET c2f_bt AND EXISTS ${PROJECT_SOURCE_DIR}/src/bt/transition.hpp)
+  target_sources(db_test PRIVATE bt_observer_test.cpp)
+endif()
