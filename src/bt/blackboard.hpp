@@ -72,6 +72,8 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
 
   template <class T>
   void set(std::string_view key, T value);
+  /// A C string is stored as std::string.
+  void set(std::string_view key, const char* value) { set<std::string>(key, std::string(value)); }
 
   /// nullopt when the entry does not exist or is empty. Throws BlackboardError when the value
   /// cannot be had as T (no safe numeric conversion, unparsable string, other type).

@@ -22,6 +22,7 @@ class TreeContext {
 
   void add_observer(std::shared_ptr<TransitionObserver> observer);
   void remove_observer(const TransitionObserver* observer);
+  bool has_observers() const { return !observers_.empty(); }
   /// Delivers one transition of `node` to every observer, in registration order.
   void notify(const TreeNode& node, NodeStatus previous, NodeStatus current) const;
 

@@ -53,18 +53,22 @@ std::string_view attribute_name(PostCondition c) {
 TreeNode::TreeNode(std::string name, NodeConfig config) : name_(std::move(name)), config_(std::move(config)) {
   if (!config_.blackboard) config_.blackboard = Blackboard::create();
   if (!config_.enums) config_.enums = empty_registry();
+  for (const auto& p : config_.pre_conditions) has_pre_conditions_ = has_pre_conditions_ || p != nullptr;
+  for (const auto& p : config_.post_conditions) has_post_conditions_ = has_post_conditions_ || p != nullptr;
 }
 
 TreeNode::~TreeNode() = default;
 
 NodeStatus TreeNode::execute_tick() {
   NodeStatus new_status = status_;
-  if (auto pre = check_pre_conditions()) {
+  std::optional<NodeStatus> pre;
+  if (has_pre_conditions_) pre = check_pre_conditions();
+  if (pre) {
     new_status = *pre;
   } else {
     new_status = tick();
   }
-  if (is_completed(new_status)) run_post_conditions(new_status);
+  if (has_post_conditions_ && is_completed(new_status)) run_post_conditions(new_status);
   // As BT.CPP: a skipped node keeps its status (IDLE) and only reports SKIPPED to its parent.
   if (new_status != NodeStatus::kSkipped) set_status(new_status);
   return new_status;
@@ -75,21 +79,8 @@ void TreeNode::halt_node() {
   if (const auto& p = config_.post_conditions[static_cast<std::size_t>(PostCondition::kOnHalted)]) run_script(*p);
 }
 
-void TreeNode::reset_status() {
-  const NodeStatus previous = status_;
-  status_ = NodeStatus::kIdle;
-  if (previous != NodeStatus::kIdle && config_.context != nullptr) {
-    config_.context->notify(*this, previous, NodeStatus::kIdle);
-  }
-}
-
-void TreeNode::set_status(NodeStatus status) {
-  if (status == NodeStatus::kIdle) {
-    throw std::logic_error(fmt::format("node '{}': set_status(IDLE) is not allowed; use reset_status()", path()));
-  }
-  const NodeStatus previous = status_;
-  status_ = status;
-  if (previous != status && config_.context != nullptr) config_.context->notify(*this, previous, status);
+void TreeNode::throw_set_idle() const {
+  throw std::logic_error(fmt::format("node '{}': set_status(IDLE) is not allowed; use reset_status()", path()));
 }
 
 double TreeNode::now_s() const {

@@ -94,7 +94,11 @@ class TreeNode {
   /// itself reset the status; callers do (ControlNode::halt_child).
   void halt_node();
   /// Sets the status to IDLE, notifying observers if it changes.
-  void reset_status();
+  void reset_status() {
+    const NodeStatus previous = status_;
+    status_ = NodeStatus::kIdle;
+    if (previous != NodeStatus::kIdle) notify(previous, NodeStatus::kIdle);
+  }
 
   /// Implemented by node types: one tick. Call execute_tick(), not this.
   virtual NodeStatus tick() = 0;
@@ -119,9 +123,18 @@ class TreeNode {
 
  protected:
   /// Any status but IDLE (use reset_status); notifies observers on change.
-  void set_status(NodeStatus status);
+  void set_status(NodeStatus status) {
+    if (status == NodeStatus::kIdle) throw_set_idle();
+    const NodeStatus previous = status_;
+    status_ = status;
+    if (previous != status) notify(previous, status);
+  }
 
  private:
+  void notify(NodeStatus previous, NodeStatus current) const {
+    if (config_.context != nullptr && config_.context->has_observers()) config_.context->notify(*this, previous, current);
+  }
+  [[noreturn]] void throw_set_idle() const;
   /// The binding of `port`, nullptr when unconnected.
   const PortBinding* binding(std::string_view port) const;
   [[noreturn]] void throw_port_error(std::string_view port, std::string_view what) const;
@@ -132,6 +145,8 @@ class TreeNode {
   std::string name_;
   NodeConfig config_;
   NodeStatus status_ = NodeStatus::kIdle;
+  bool has_pre_conditions_ = false;
+  bool has_post_conditions_ = false;
 };
 
 

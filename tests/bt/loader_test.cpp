@@ -22,7 +22,11 @@ class LoaderTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    fs::remove_all(dir_);
+    std::error_code ec;
+    fs::remove(dir_.parent_path(), ec);  // the per-process folder, once empty
+  }
 
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path p = dir_ / name;
