@@ -31,9 +31,9 @@ const Row* find_object(const std::vector<Row>* rows, const std::string& object) 
   return it == rows->end() ? nullptr : &*it;
 }
 
-std::optional<double> p_of(const std::optional<WelchResult>& test) {
+std::optional<double> p_of(const std::optional<WelchResult>& test, bool one_sided) {
   if (!test) return std::nullopt;
-  return test->p_two_sided;
+  return one_sided ? test->p_a_greater : test->p_two_sided;
 }
 
 }  // namespace
@@ -141,7 +141,7 @@ std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<
 }
 
 std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference,
-                          std::string_view reference_label) {
+                          std::string_view reference_label, bool one_sided) {
   const auto n_text = [](const Table3Row& row) {
     return fmt::format("{}/{}", row.single ? row.single->x_mm.n : 0, row.multi ? row.multi->x_mm.n : 0);
   };
@@ -157,15 +157,15 @@ std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<
                                     n_text(row),
                                     method_cells(row.single, x),
                                     method_cells(row.multi, x),
-                                    format_p_value(p_of(row.x_test)),
+                                    format_p_value(p_of(row.x_test, one_sided)),
                                     method_cells(row.single, y),
                                     method_cells(row.multi, y),
-                                    format_p_value(p_of(row.y_test)),
+                                    format_p_value(p_of(row.y_test, one_sided)),
                                     method_cells(row.single, theta),
                                     method_cells(row.multi, theta)};
   };
   std::vector<std::vector<std::string>> cells{
-      {"", "", "x error (mm)", "", "", "y error (mm)", "", "", "θ error (degrees)", ""},
+      {"", "", "x error (mm)", "", "", "y error (mm)", "", "", "θ (degrees)", ""},
       {"Object", "n (s/m)", "Single-stage", "Multi-stage", "p-value", "Single-stage", "Multi-stage", "p-value",
        "Single-stage", "Multi-stage"}};
   for (const Table3Row& row : rows) {
@@ -174,8 +174,9 @@ std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<
       cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
     }
   }
-  return "Table III. Mean and standard deviation of pose absolute error in the fine phase "
-         "(p: Welch's t-test, two-sided)\n" +
+  return fmt::format("Table III. Mean and standard deviation of pose absolute error in the fine phase "
+                     "(p: Welch's t-test, {})\n",
+                     one_sided ? "one-sided, multi-stage error smaller" : "two-sided") +
          layout_columns(cells);
 }
 

@@ -31,7 +31,7 @@ struct MethodErrors {
 struct Table3Row {
   std::string object;
   std::optional<MethodErrors> single, multi;
-  /// Welch's t-test single vs multi; p_two_sided is printed. nullopt when undefined.
+  /// Welch's t-test single vs multi (a = single, b = multi). nullopt when undefined.
   std::optional<WelchResult> x_test, y_test;
 };
 
@@ -48,8 +48,10 @@ std::string format_p_value(std::optional<double> p);
 /// labelled `reference_label`.
 std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<Table2Row>* reference = nullptr,
                           std::string_view reference_label = "paper");
+/// `one_sided`: print p that the multi-stage error is smaller (the paper's wording) instead
+/// of the two-sided p.
 std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference = nullptr,
-                          std::string_view reference_label = "paper");
+                          std::string_view reference_label = "paper", bool one_sided = false);
 
 nlohmann::json to_json(const MeanStd& value);
 nlohmann::json to_json(const Table2Row& row);

@@ -33,6 +33,7 @@ struct DbOptions {
   int size_px = 600;
   int cell_px = 300;
   int width_px = 1200;
+  bool one_sided = false;
 };
 
 std::string optional_number(const std::optional<double>& value, const char* format = "{:.1f}") {
@@ -140,7 +141,7 @@ void summary(db::Database& database, const DbOptions& options) {
     return print_json(json);
   }
   const auto rows = db::table3_summary(database, options.run_id);
-  if (!options.json) return fmt::print("{}", db::format_table3(rows));
+  if (!options.json) return fmt::print("{}", db::format_table3(rows, nullptr, "paper", options.one_sided));
   nlohmann::json json = nlohmann::json::array();
   for (const auto& row : rows) json.push_back(db::to_json(row));
   print_json(json);
@@ -213,6 +214,8 @@ void add_db_command(CLI::App& app, CommandContext& context) {
                                     "Table II (coarse) or III (fine: single vs multi, Welch's t-test)", summary);
   summary_cmd->add_option("--table", options->table, "2 or 3")->required()->check(CLI::IsMember({2, 3}));
   summary_cmd->add_option("--run", options->run_id, "Only this run (default: every run)");
+  summary_cmd->add_flag("--one-sided", options->one_sided,
+                        "Table III: p that the multi-stage error is smaller (default: two-sided)");
 
   CLI::App* export_cmd = add_query(*db_cmd, context, options, "export", "A table or view as CSV (or --json)",
                                    export_rows);

@@ -138,6 +138,8 @@ TEST_F(Queries, Table3MeanStdAndWelch) {
             std::string::npos)
       << compared;
   EXPECT_EQ(to_json(rows[0])["x_test"]["p_two_sided"].get<double>(), cuboid.x_test->p_two_sided);
+  // One-sided (multi smaller): t > 0 here, so half the two-sided p.
+  EXPECT_NE(format_table3(rows, nullptr, "paper", true).find("0.0274"), std::string::npos);
 }
 
 TEST_F(Queries, Table3ViewAggregatesInSql) {
