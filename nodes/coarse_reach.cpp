@@ -1,0 +1,89 @@
+#include "nodes/coarse_reach.hpp"
+
+#include <fmt/format.h>
+
+#include "geometry/units.hpp"
+#include "nodes/vision.hpp"
+
+namespace c2f::nodes {
+
+using geometry::mm_to_m;
+
+bt::PortsList CoarseReach::provided_ports() {
+  return {bt::input_port<geometry::Pose4>("look_from", "{look_from}", "Where the camera first looks from \"x;y;z;r\" (mm, deg); unset: from where the arm is"),
+          bt::input_port<std::string>("vision", "geometric", "Localisation: geometric | learned"),
+          bt::input_port<double>("bottleneck_height_mm", 170.0, "End-effector height at the bottleneck (mm)"),
+          bt::input_port<double>("converge_mm", 1.0, "Stop when the estimate moves less than this (mm)"),
+          bt::input_port<double>("top_guess_mm", 50.0, "Object top height assumed before it is measured (mm)"),
+          bt::output_port<geometry::Pose2>("object_pose", "{object_pose}", "Object pose from vision (mm, mm, deg)"),
+          bt::output_port<ObjectSize>("object_size", "{object_size}", "Object size from vision (mm)")};
+}
+
+bt::NodeStatus CoarseReach::move_above(const Eigen::Vector2d& p, double z_m, Phase next) {
+  motion_ = WaypointMotion({flange_above(robot().camera_calibration(), p, z_m, robot().end_effector_pose().r_rad)}, 0.2);
+  phase_ = next;
+  if (motion_.update(robot()) == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
+  return bt::NodeStatus::kRunning;
+}
+
+bt::NodeStatus CoarseReach::start() {
+  const std::string vision = get_input<std::string>("vision");
+  if (vision != "geometric") {
+    return fail(fmt::format("vision = '{}': only 'geometric' is available (no coarse models in {})", vision,
+                            context().models_dir));
+  }
+  const geometry::Pose4 look = try_get_input<geometry::Pose4>("look_from").value_or(robot().end_effector_pose());
+  look_z_m_ = look.z_m;
+  bottleneck_z_m_ = mm_to_m(get_input<double>("bottleneck_height_mm"));
+  converge_m_ = mm_to_m(get_input<double>("converge_mm"));
+  top_m_ = mm_to_m(get_input<double>("top_guess_mm"));
+  if (!(bottleneck_z_m_ < look_z_m_)) return fail("bottleneck_height_mm must be below look_from's z");
+  views_.clear();
+  last_.reset();
+  iterations_ = 0;
+  motion_ = WaypointMotion({look}, 0.2);
+  phase_ = Phase::kToLookFrom;
+  return running();
+}
+
+bt::NodeStatus CoarseReach::running() {
+  const WaypointMotion::State s = motion_.update(robot());
+  if (s == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
+  if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
+  std::string why;
+  double size_px = 0;
+  const auto obs = observe_object(robot(), top_m_, &why, &size_px);
+  if (!obs) return fail(why);
+  const double z_cam = camera_height_m(robot().camera_calibration(), robot().end_effector_pose());
+  switch (phase_) {
+    case Phase::kToLookFrom:
+      return move_above(obs->pose.position(), look_z_m_, Phase::kAboveHigh);
+    case Phase::kAboveHigh:
+      views_.push_back({z_cam, size_px});
+      return move_above(obs->pose.position(), bottleneck_z_m_, Phase::kAboveLow);
+    case Phase::kAboveLow: {
+      views_.push_back({z_cam, size_px});
+      if (auto h = perception::estimate_top_height_m(views_)) top_m_ = *h;
+      // Re-read this view with the measured top height.
+      const auto again = observe_object(robot(), top_m_, &why);
+      if (!again) return fail(why);
+      last_ = again;
+      return move_above(again->pose.position(), bottleneck_z_m_, Phase::kRefine);
+    }
+    case Phase::kRefine: {
+      const double moved = (obs->pose.position() - last_->pose.position()).norm();
+      last_ = obs;
+      if (moved > converge_m_ && ++iterations_ < 6) {
+        return move_above(obs->pose.position(), bottleneck_z_m_, Phase::kRefine);
+      }
+      set_output("object_pose", obs->pose);
+      set_output("object_size", ObjectSize{obs->length_m, obs->width_m, top_m_});
+      emit_localisation("coarse", obs->pose, obs->length_m, obs->width_m);
+      return succeed(fmt::format("object at {} size {}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
+                                 bt::StringConverter<ObjectSize>::to_string({obs->length_m, obs->width_m, top_m_})));
+    }
+  }
+  return fail("unreachable phase");
+}
+
+}  // namespace c2f::nodes

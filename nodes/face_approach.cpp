@@ -1,0 +1,60 @@
+#include "nodes/face_approach.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "geometry/units.hpp"
+
+namespace c2f::nodes {
+
+FaceApproach::FaceApproach(const control::PushPlan& plan, ApproachParams params)
+    : plan_(plan), params_(params), motion_(plan.waypoints, params.travel_speed_m_s) {}
+
+FaceApproach::State FaceApproach::update(robot::Robot& robot) {
+  switch (phase_) {
+    case Phase::kWaypoints: {
+      const WaypointMotion::State s = motion_.update(robot);
+      if (s == WaypointMotion::State::kRefused) {
+        failure_ = "path to the push pose refused: " + motion_.refusal();
+        return State::kFailed;
+      }
+      if (s == WaypointMotion::State::kMoving) return State::kMoving;
+      approach_start_ = robot.end_effector_pose();
+      const double c = std::cos(plan_.heading_rad), s2 = std::sin(plan_.heading_rad);
+      const robot::CommandResult r =
+          robot.move_velocity({params_.approach_speed_m_s * c, params_.approach_speed_m_s * s2, 0, 0});
+      if (!r) {
+        failure_ = "approach refused: " + r.reason;
+        return State::kFailed;
+      }
+      phase_ = Phase::kApproach;
+      return State::kMoving;
+    }
+    case Phase::kApproach: {
+      if (perception::has_contact(robot.tactile_image(), params_.contact_threshold)) {
+        robot.stop();
+        phase_ = Phase::kStopping;
+        return State::kMoving;
+      }
+      const geometry::Pose4 p = robot.end_effector_pose();
+      const double travelled = std::hypot(p.x_m - approach_start_.x_m, p.y_m - approach_start_.y_m);
+      if (travelled > params_.max_approach_m) {
+        robot.stop();
+        failure_ = fmt::format("no contact after approaching {:.0f} mm past the pre-contact pose",
+                               geometry::m_to_mm(travelled));
+        return State::kFailed;
+      }
+      return State::kMoving;
+    }
+    case Phase::kStopping:
+      if (robot.is_moving()) return State::kMoving;
+      phase_ = Phase::kDone;
+      return State::kInContact;
+    case Phase::kDone:
+      return State::kInContact;
+  }
+  return State::kFailed;
+}
+
+}  // namespace c2f::nodes

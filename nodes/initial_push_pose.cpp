@@ -1,0 +1,51 @@
+#include "nodes/initial_push_pose.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "geometry/units.hpp"
+
+namespace c2f::nodes {
+
+bt::PortsList InitialPushPose::provided_ports() {
+  return {bt::input_port<geometry::Pose2>("object_pose", "{object_pose}", "Object pose from vision (mm, mm, deg)"),
+          bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size from vision (mm)"),
+          bt::input_port<geometry::Pose2>("target", "Target object pose (mm, mm, deg)"),
+          bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
+          bt::output_port<geometry::Pose4>("push_pose", "{push_pose}", "End-effector pose in contact (mm, deg)")};
+}
+
+bt::NodeStatus InitialPushPose::start() {
+  const geometry::Pose2 object = get_input<geometry::Pose2>("object_pose");
+  const ObjectSize size = get_input<ObjectSize>("object_size");
+  const geometry::Pose2 target = get_input<geometry::Pose2>("target");
+  const robot::TactileCalibration calib = robot().tactile_calibration();
+  const double reach = calib.p_FlangeDomeCentre_m.head<2>().norm() + calib.dome_radius_m + size.length_m / 2;
+  if (const std::string w = context().workspace.check_target(target, reach); !w.empty()) return fail(w);
+  control::PushPlanParams params;
+  params.sensor_height_m = geometry::mm_to_m(get_input<double>("push_height_mm"));
+  params.safe_height_m = std::max(0.15, size.height_m + 0.1);
+  params.dome_radius_m = calib.dome_radius_m;
+  params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
+  const control::PushPlan plan = control::plan_initial_push(robot().end_effector_pose(), object,
+                                                            {size.length_m, size.width_m}, target.position(), params);
+  approach_ = FaceApproach(plan, {});
+  return running();
+}
+
+bt::NodeStatus InitialPushPose::running() {
+  switch (approach_.update(robot())) {
+    case FaceApproach::State::kMoving:
+      return bt::NodeStatus::kRunning;
+    case FaceApproach::State::kFailed:
+      return fail(approach_.failure());
+    case FaceApproach::State::kInContact:
+      break;
+  }
+  const geometry::Pose4 p = robot().end_effector_pose();
+  set_output("push_pose", p);
+  return succeed("in contact at " + bt::StringConverter<geometry::Pose4>::to_string(p));
+}
+
+}  // namespace c2f::nodes

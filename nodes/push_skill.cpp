@@ -1,0 +1,92 @@
+#include "nodes/push_skill.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "control/object_centre.hpp"
+#include "geometry/units.hpp"
+
+namespace c2f::nodes {
+
+using geometry::m_to_mm;
+
+PushSkill::PushSkill(const std::string& name, const bt::NodeConfig& config, std::shared_ptr<SkillContext> context,
+                     int stage)
+    : SkillNode(name, config, std::move(context)), stage_(stage) {}
+
+bt::PortsList PushSkill::common_ports() {
+  return {bt::input_port<geometry::Pose2>("target", "Target object pose \"x;y;theta\" (mm, mm, deg), table frame"),
+          bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size from vision \"l;w;h\" (mm)"),
+          bt::input_port<geometry::Pose2>("object_pose", "{object_pose}",
+                                          "Last vision estimate of the object pose (mm, mm, deg)"),
+          bt::input_port<std::string>("tactile", "geometric", "Tactile contact-pose estimator: geometric | learned"),
+          bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each discrete pushing move (mm)"),
+          bt::output_port<geometry::Pose2>("object_estimate", "{object_estimate}",
+                                           "Object centre estimated from the sensor pose and the object size (mm)")};
+}
+
+double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
+                          double push_direction_rad) {
+  if (size.length_m <= 1.2 * size.width_m || !object_pose) return size.width_m / 2;
+  const double c = std::abs(std::cos(push_direction_rad - object_pose->theta_rad));
+  const double s = std::abs(std::sin(push_direction_rad - object_pose->theta_rad));
+  return c >= s ? size.length_m / 2 : size.width_m / 2;
+}
+
+Eigen::Vector2d PushSkill::centre_estimate(const PushReading& r) const {
+  return control::estimate_object_centre(r.X_TableSensor, robot().tactile_calibration().dome_radius_m,
+                                         r.contact.depth_m, r.contact.angle_rad, half_extent_m_);
+}
+
+std::string PushSkill::summary(const Eigen::Vector2d& c) const {
+  return fmt::format("estimated centre ({:.1f}, {:.1f}) mm after {} steps", m_to_mm(c.x()), m_to_mm(c.y()),
+                     pusher_ ? pusher_->steps() : 0);
+}
+
+bt::NodeStatus PushSkill::start() {
+  target_ = get_input<geometry::Pose2>("target");
+  size_ = get_input<ObjectSize>("object_size");
+  const double reach = robot().tactile_calibration().p_FlangeDomeCentre_m.head<2>().norm() +
+                       robot().tactile_calibration().dome_radius_m + size_.length_m / 2;
+  if (const std::string w = context().workspace.check_target(target_, reach); !w.empty()) return fail(w);
+  PusherParams params;
+  params.forward_step_m = geometry::mm_to_m(get_input<double>("forward_step_mm"));
+  if (!(params.forward_step_m > 0 && params.forward_step_m <= 0.01)) {
+    return fail(fmt::format("forward_step_mm = {}: must be in (0, 10]", get_input<double>("forward_step_mm")));
+  }
+  pusher_ = std::make_unique<TactilePusher>(params, make_estimator(get_input<std::string>("tactile"), context().models_dir));
+  pusher_->reset();
+  half_extent_m_ = face_half_extent_m(size_, try_get_input<geometry::Pose2>("object_pose"),
+                                      robot().end_effector_pose().r_rad);
+  phase_ = Phase::kPushing;
+  if (std::string why = begin(); !why.empty()) return fail(why);
+  return running();
+}
+
+bt::NodeStatus PushSkill::running() {
+  if (std::optional<bt::NodeStatus> a = approach()) return *a;
+  if (robot().is_moving()) return bt::NodeStatus::kRunning;
+  if (phase_ == Phase::kBackingOff) return succeed(summary(last_centre_));
+  const PushReading reading = pusher_->sense(robot());
+  if (reading.contact.in_contact) {
+    last_centre_ = centre_estimate(reading);
+    const geometry::Pose2 estimate{last_centre_.x(), last_centre_.y(), reading.X_TableSensor.theta_rad};
+    set_output("object_estimate", estimate);
+    if (context().events != nullptr) {
+      context().events->on_push_sample({time_s(), path(), stage_, robot().end_effector_pose(), estimate, true,
+                                        reading.contact.depth_m, reading.contact.angle_rad});
+    }
+    if (done(last_centre_, reading)) {
+      if (std::string why = pusher_->back_off(robot(), 0.006); !why.empty()) return fail(why);
+      phase_ = Phase::kBackingOff;
+      return bt::NodeStatus::kRunning;
+    }
+  }
+  const double b = reading.contact.in_contact ? bearing(last_centre_, reading) : 0.0;
+  const double f = reading.contact.in_contact ? forward_limit(last_centre_) : pusher_->params().forward_step_m;
+  if (std::string why = pusher_->step(robot(), reading, b, f); !why.empty()) return fail(why);
+  return bt::NodeStatus::kRunning;
+}
+
+}  // namespace c2f::nodes

@@ -1,0 +1,67 @@
+#pragma once
+// The common body of the tactile pushing skills (PushStage1/2/3, SingleStagePush): a push with
+// the TactilePusher until the stage's termination test holds on the estimated object centre
+// (sensor pose + contact + the object's size from vision), then a short back-off.
+// Common ports: target (Pose2), object_size (ObjectSize, "{object_size}"), tactile
+// ("geometric" | "learned"), forward_step_mm, object_estimate↑ (Pose2, "{object_estimate}").
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bt/ports.hpp"
+#include "nodes/skill_node.hpp"
+#include "nodes/tactile_pusher.hpp"
+
+namespace c2f::nodes {
+
+class PushSkill : public SkillNode {
+ public:
+  PushSkill(const std::string& name, const bt::NodeConfig& config, std::shared_ptr<SkillContext> context, int stage);
+  /// The ports every push skill has.
+  static bt::PortsList common_ports();
+
+ protected:
+  /// Called after the common ports are read: return a failure reason, or empty to push.
+  virtual std::string begin() { return {}; }
+  /// True before pushing starts while the skill still needs the arm for an approach; the base
+  /// only pushes when this returns false. Default: none.
+  virtual std::optional<bt::NodeStatus> approach() { return std::nullopt; }
+  /// The stage's termination test on the estimated centre.
+  virtual bool done(const Eigen::Vector2d& p_centre, const PushReading& reading) = 0;
+  /// The target bearing (rad) to drive to 0 from this reading.
+  virtual double bearing(const Eigen::Vector2d& p_centre, const PushReading& reading) = 0;
+  /// The largest forward step now (e.g. the distance still to go); default: the full step.
+  virtual double forward_limit(const Eigen::Vector2d& p_centre) {
+    (void)p_centre;
+    return pusher_->params().forward_step_m;
+  }
+  virtual std::string summary(const Eigen::Vector2d& p_centre) const;
+
+  bt::NodeStatus start() final;
+  bt::NodeStatus running() final;
+
+  /// The estimated centre of the object for a reading in contact.
+  Eigen::Vector2d centre_estimate(const PushReading& reading) const;
+  double half_extent_m() const { return half_extent_m_; }
+  void set_half_extent_m(double h) { half_extent_m_ = h; }
+  TactilePusher& pusher() { return *pusher_; }
+
+  geometry::Pose2 target_;
+  ObjectSize size_;
+  int stage_;
+
+ private:
+  enum class Phase { kPushing, kBackingOff };
+  std::unique_ptr<TactilePusher> pusher_;
+  Phase phase_ = Phase::kPushing;
+  double half_extent_m_ = 0;
+  Eigen::Vector2d last_centre_ = Eigen::Vector2d::Zero();
+};
+
+/// Half the object's size across the face being pushed: for near-square footprints (boxes with
+/// equal sides, regular polygons, whose minimum-area rectangle's short side spans two flats) the
+/// apothem, half the width; for elongated ones the half extent along `push_direction_rad`.
+double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
+                          double push_direction_rad);
+
+}  // namespace c2f::nodes

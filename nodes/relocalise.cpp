@@ -1,0 +1,108 @@
+#include "nodes/relocalise.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "geometry/angles.hpp"
+#include "geometry/units.hpp"
+#include "nodes/vision.hpp"
+
+namespace c2f::nodes {
+
+using geometry::mm_to_m;
+
+namespace {
+geometry::Pose4 risen(const geometry::Pose4& p, double z_m) { return {p.x_m, p.y_m, z_m, p.r_rad}; }
+}  // namespace
+
+bt::PortsList Relocalise::provided_ports() {
+  return {bt::input_port<geometry::Pose2>("look_at", "{object_estimate}", "Where to look: the object's estimated centre (mm)"),
+          bt::input_port<double>("height_mm", 170.0, "End-effector height for the look (mm)"),
+          bt::bidirectional_port<ObjectSize>("object_size", "{object_size}", "Object size (mm): height in, rectangle out"),
+          bt::output_port<geometry::Pose2>("object_pose", "{object_pose}", "Object pose from vision (mm, mm, deg)")};
+}
+
+bt::NodeStatus Relocalise::start() {
+  look_at_ = get_input<geometry::Pose2>("look_at").position();
+  z_m_ = mm_to_m(get_input<double>("height_mm"));
+  size_ = get_input<ObjectSize>("object_size");
+  motion_ = WaypointMotion({risen(robot().end_effector_pose(), z_m_)}, 0.15);
+  phase_ = Phase::kRise;
+  return running();
+}
+
+bt::NodeStatus Relocalise::running() {
+  const WaypointMotion::State s = motion_.update(robot());
+  if (s == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
+  if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
+  const double r = robot().end_effector_pose().r_rad;
+  if (phase_ == Phase::kRise) {
+    motion_ = WaypointMotion({flange_above(robot().camera_calibration(), look_at_, z_m_, r)}, 0.15);
+    phase_ = Phase::kAbove;
+    return bt::NodeStatus::kRunning;
+  }
+  std::string why;
+  const auto obs = observe_object(robot(), size_.height_m, &why);
+  if (!obs) return fail(why);
+  if (phase_ == Phase::kAbove) {
+    look_at_ = obs->pose.position();
+    motion_ = WaypointMotion({flange_above(robot().camera_calibration(), look_at_, z_m_, r)}, 0.15);
+    phase_ = Phase::kRecentre;
+    return bt::NodeStatus::kRunning;
+  }
+  set_output("object_pose", obs->pose);
+  set_output("object_size", ObjectSize{obs->length_m, obs->width_m, size_.height_m});
+  emit_localisation("relocalise", obs->pose, obs->length_m, obs->width_m);
+  return succeed("object at " + bt::StringConverter<geometry::Pose2>::to_string(obs->pose));
+}
+
+bt::PortsList ObjectAtPose::provided_ports() {
+  return {bt::input_port<geometry::Pose2>("target", "Target object pose (mm, mm, deg)"),
+          bt::input_port<double>("tolerance_mm", 3.0, "Largest position error in x and in y (mm)"),
+          bt::input_port<double>("tolerance_deg", 2.0, "Largest orientation error (deg)"),
+          bt::input_port<double>("symmetry_deg", 90.0, "Orientation is compared modulo this (deg); 0: not compared"),
+          bt::input_port<double>("height_mm", 170.0, "End-effector height for the look (mm)"),
+          bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size (mm): its height is used"),
+          bt::output_port<geometry::Pose2>("object_pose", "{object_pose}", "Object pose seen (mm, mm, deg)")};
+}
+
+bt::NodeStatus ObjectAtPose::start() {
+  target_ = get_input<geometry::Pose2>("target");
+  size_ = get_input<ObjectSize>("object_size");
+  z_m_ = mm_to_m(get_input<double>("height_mm"));
+  motion_ = WaypointMotion({risen(robot().end_effector_pose(), z_m_)}, 0.15);
+  phase_ = Phase::kRise;
+  return running();
+}
+
+bt::NodeStatus ObjectAtPose::running() {
+  const WaypointMotion::State s = motion_.update(robot());
+  if (s == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
+  if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
+  if (phase_ == Phase::kRise) {
+    motion_ = WaypointMotion(
+        {flange_above(robot().camera_calibration(), target_.position(), z_m_, robot().end_effector_pose().r_rad)}, 0.15);
+    phase_ = Phase::kAbove;
+    return bt::NodeStatus::kRunning;
+  }
+  std::string why;
+  const auto obs = observe_object(robot(), size_.height_m, &why);
+  if (!obs) return fail(why);
+  set_output("object_pose", obs->pose);
+  emit_localisation("check", obs->pose, obs->length_m, obs->width_m);
+  const double ex = geometry::m_to_mm(obs->pose.x_m - target_.x_m);
+  const double ey = geometry::m_to_mm(obs->pose.y_m - target_.y_m);
+  const double sym = get_input<double>("symmetry_deg");
+  const double et = sym > 0 ? geometry::rad_to_deg(geometry::wrap_to_period(obs->pose.theta_rad - target_.theta_rad,
+                                                                            geometry::deg_to_rad(sym)))
+                            : 0.0;
+  const std::string errors = fmt::format("error x {:.1f} mm, y {:.1f} mm, theta {:.1f} deg", ex, ey, et);
+  if (std::abs(ex) > get_input<double>("tolerance_mm") || std::abs(ey) > get_input<double>("tolerance_mm") ||
+      std::abs(et) > get_input<double>("tolerance_deg")) {
+    return fail("object outside tolerance: " + errors);
+  }
+  return succeed(errors);
+}
+
+}  // namespace c2f::nodes

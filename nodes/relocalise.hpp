@@ -1,0 +1,48 @@
+#pragma once
+#include "nodes/skill_node.hpp"
+#include "nodes/waypoint_motion.hpp"
+
+namespace c2f::nodes {
+
+/// Relocalise (paper Fig. 4): rise off the object, look at it again from above `look_at` (the
+/// pusher's estimate of its centre), re-centre once, and output its pose and size. The top
+/// height is kept from the input object_size.
+class Relocalise : public SkillNode {
+ public:
+  using SkillNode::SkillNode;
+  static bt::PortsList provided_ports();
+
+ protected:
+  bt::NodeStatus start() override;
+  bt::NodeStatus running() override;
+
+ private:
+  enum class Phase { kRise, kAbove, kRecentre };
+  Phase phase_ = Phase::kRise;
+  WaypointMotion motion_;
+  Eigen::Vector2d look_at_ = Eigen::Vector2d::Zero();
+  double z_m_ = 0.17;
+  ObjectSize size_;
+};
+
+/// ObjectAtPose: a vision check that the object is at `target` within `tolerance_mm` and
+/// `tolerance_deg` (orientation modulo `symmetry_deg`); moves the camera above the target.
+class ObjectAtPose : public SkillNode {
+ public:
+  using SkillNode::SkillNode;
+  static bt::PortsList provided_ports();
+
+ protected:
+  bt::NodeStatus start() override;
+  bt::NodeStatus running() override;
+
+ private:
+  enum class Phase { kRise, kAbove };
+  Phase phase_ = Phase::kRise;
+  WaypointMotion motion_;
+  geometry::Pose2 target_;
+  ObjectSize size_;
+  double z_m_ = 0.17;
+};
+
+}  // namespace c2f::nodes

@@ -1,0 +1,75 @@
+#include "nodes/tactile_pusher.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/units.hpp"
+
+namespace c2f::nodes {
+
+TactilePusher::TactilePusher(PusherParams params, std::unique_ptr<perception::TactileEstimator> estimator)
+    : params_(params), estimator_(std::move(estimator)), servo_(params.servo), alignment_(params.alignment) {}
+
+void TactilePusher::reset() {
+  servo_.reset();
+  alignment_.reset();
+  lost_distance_m_ = 0;
+  steps_ = 0;
+  last_time_s_ = -1;
+}
+
+PushReading TactilePusher::sense(robot::Robot& robot) {
+  const robot::TactileCalibration calib = robot.tactile_calibration();
+  PushReading r;
+  r.X_TableSensor = control::sensor_pose(robot.end_effector_pose(), calib.p_FlangeDomeCentre_m.head<2>());
+  r.contact = estimator_->estimate(robot.tactile_image(), calib);
+  return r;
+}
+
+std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading, double bearing_rad,
+                                double forward_limit_m) {
+  if (++steps_ > params_.max_steps) return fmt::format("no result after {} pushing steps", params_.max_steps);
+  const double now = robot.now_s();
+  const double dt = last_time_s_ < 0 ? 0.1 : std::max(now - last_time_s_, 1e-3);
+  last_time_s_ = now;
+  const robot::TactileCalibration calib = robot.tactile_calibration();
+  control::SensorMove move;
+  if (reading.contact.in_contact) {
+    lost_distance_m_ = 0;
+    const control::ServoCorrection c = servo_.update(reading.contact.depth_m, reading.contact.angle_rad, dt);
+    move.forward_m = std::clamp(forward_limit_m, 0.0, params_.forward_step_m);
+    move.normal_m = c.normal_m;
+    move.yaw_rad = c.yaw_rad;
+    move.lateral_m = alignment_.update(bearing_rad, 0.0, dt);
+  } else {
+    if (lost_distance_m_ >= params_.recover_distance_m) {
+      return fmt::format("contact lost for good (no contact after advancing {:.0f} mm)",
+                         geometry::m_to_mm(lost_distance_m_));
+    }
+    move.forward_m = params_.recover_step_m;
+    lost_distance_m_ += params_.recover_step_m;
+  }
+  const geometry::Pose4 next =
+      control::compose_sensor_move(robot.end_effector_pose(), calib.p_FlangeDomeCentre_m.head<2>(), move, params_.clamps);
+  const robot::CommandResult r = robot.move_linear(next, params_.move_speed_m_s);
+  if (!r) return "move refused: " + r.reason;
+  return {};
+}
+
+std::string TactilePusher::back_off(robot::Robot& robot, double distance_m) const {
+  const robot::TactileCalibration calib = robot.tactile_calibration();
+  control::SensorMove move;
+  move.forward_m = -distance_m;
+  const geometry::Pose4 next =
+      control::compose_sensor_move(robot.end_effector_pose(), calib.p_FlangeDomeCentre_m.head<2>(), move, {});
+  const robot::CommandResult r = robot.move_linear(next, params_.move_speed_m_s);
+  return r ? std::string{} : "move refused: " + r.reason;
+}
+
+std::unique_ptr<perception::TactileEstimator> make_estimator(const std::string& name, const std::string& models_dir) {
+  return perception::make_tactile_estimator(name, models_dir + "/tactile_posenet.yml");
+}
+
+}  // namespace c2f::nodes

@@ -1,0 +1,71 @@
+#pragma once
+// The tactile pushing step (Lloyd & Lepora, paper Fig. 3), shared by every pushing skill: read
+// the tactile image, estimate the contact pose, and command one discrete move in the sensor
+// frame: forward step + normal correction (PID on depth) + yaw correction (PID on the contact
+// angle) + lateral move (PID on the target bearing), each clamped. Loss of contact is recovered
+// by advancing gently along the heading; beyond a distance budget the push fails.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "control/sensor_move.hpp"
+#include "control/tactile_servo.hpp"
+#include "control/target_alignment.hpp"
+#include "perception/tactile_estimator.hpp"
+#include "robot/robot.hpp"
+
+namespace c2f::nodes {
+
+struct PusherParams {
+  /// Forward step per discrete move along x_S, and the speed of each move.
+  double forward_step_m = 0.003;
+  double move_speed_m_s = 0.05;
+  control::TactileServoParams servo{.reference_depth_m = 0.0015,
+                                    .depth = {.kp = 0.5, .error_clamp = 0.004},
+                                    .angle = {.kp = 0.6, .error_clamp = 0.8}};
+  control::PidGains alignment{.kp = 0.008, .error_clamp = 0.8};
+  control::SensorMoveClamps clamps{.forward_m = 0.004, .normal_m = 0.002, .lateral_m = 0.002, .yaw_rad = 0.12};
+  /// Without contact, advance this much per move, at most `recover_distance_m` in total.
+  double recover_step_m = 0.002;
+  double recover_distance_m = 0.02;
+  /// Pushing steps before the skill gives up.
+  int max_steps = 800;
+};
+
+/// What the sensor reads before a move: its pose (table frame) and the contact.
+struct PushReading {
+  geometry::Pose2 X_TableSensor;
+  perception::ContactPose contact;
+};
+
+class TactilePusher {
+ public:
+  TactilePusher(PusherParams params, std::unique_ptr<perception::TactileEstimator> estimator);
+
+  const PusherParams& params() const { return params_; }
+  /// Resets the PIDs and the contact-loss budget (call at the start of a push).
+  void reset();
+  /// The current reading. Precondition: the arm is still.
+  PushReading sense(robot::Robot& robot);
+  /// Commands the next move from `reading`, aiming the target bearing (measured from the sensor
+  /// heading) at 0, with a forward step of at most `forward_limit_m`. Returns an error text when
+  /// the push must fail (contact lost for good, move refused, step budget spent), else empty.
+  std::string step(robot::Robot& robot, const PushReading& reading, double bearing_rad, double forward_limit_m);
+  /// Backs the sensor straight off the object by `distance_m`; returns a refusal or empty.
+  std::string back_off(robot::Robot& robot, double distance_m) const;
+  int steps() const { return steps_; }
+
+ private:
+  PusherParams params_;
+  std::unique_ptr<perception::TactileEstimator> estimator_;
+  control::TactileServo servo_;
+  control::TargetAlignment alignment_;
+  double lost_distance_m_ = 0;
+  int steps_ = 0;
+  double last_time_s_ = -1;
+};
+
+/// The estimator a node's `tactile` port names ("geometric" or "learned"), models from `models_dir`.
+std::unique_ptr<perception::TactileEstimator> make_estimator(const std::string& name, const std::string& models_dir);
+
+}  // namespace c2f::nodes

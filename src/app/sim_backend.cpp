@@ -1,0 +1,419 @@
+#include "app/sim_backend.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/executor.hpp"
+#include "app/trial_metrics.hpp"
+#include "bt/console_logger.hpp"
+#include "bt/factory.hpp"
+#include "bt/load_error.hpp"
+#include "db/bt_observer.hpp"
+#include "db/database.hpp"
+#include "db/trial_logger.hpp"
+#include "geometry/units.hpp"
+#include "nodes/pose_ports.hpp"
+#include "nodes/register_skills.hpp"
+#include "sim/input_error.hpp"
+#include "sim/overview_renderer.hpp"
+#include "sim/sim_robot.hpp"
+
+#ifndef C2F_DATA_DIR_BUILD
+#define C2F_DATA_DIR_BUILD "."
+#endif
+#ifndef C2F_DATA_DIR_INSTALL
+#define C2F_DATA_DIR_INSTALL "/usr/local/share/c2f"
+#endif
+
+namespace c2f::app {
+namespace {
+
+using geometry::m_to_mm;
+using geometry::rad_to_deg;
+
+db::PlanarPoseMm to_mm(const geometry::Pose2& p) { return {m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad)}; }
+
+/// The skills' events, with the ground truth the harness adds: kept for the picture and the
+/// database.
+class Recorder final : public nodes::SkillEventSink {
+ public:
+  Recorder(sim::SimRobot& robot, db::TrialLogger* logger) : robot_(robot), logger_(logger) {}
+
+  struct Point {
+    std::size_t object;
+    Eigen::Vector2d p;
+    int stage;
+  };
+
+  void on_skill_event(const nodes::SkillEventRecord& e) override {
+    if (e.kind == "start") {
+      starts_[e.node_path] = e.time_s;
+      return;
+    }
+    if (logger_ == nullptr) return;
+    db::SkillEvent row;
+    row.path = e.node_path;
+    row.skill = e.skill;
+    if (e.skill == "PushStage1") row.stage = 1;
+    if (e.skill == "PushStage2") row.stage = 2;
+    if (e.skill == "PushStage3") row.stage = 3;
+    row.start_time_s = starts_.count(e.node_path) ? starts_[e.node_path] : e.time_s;
+    row.end_time_s = e.time_s;
+    row.result = e.kind;
+    row.details = e.details;
+    logger_->log_skill_event(row);
+  }
+
+  void on_localisation(const nodes::LocalisationRecord& l) override {
+    if (logger_ == nullptr) return;
+    db::Localisation row;
+    row.time_s = l.time_s;
+    row.kind = l.kind == "check" ? "relocalise" : l.kind;
+    row.estimate_x_mm = m_to_mm(l.estimate.x_m);
+    row.estimate_y_mm = m_to_mm(l.estimate.y_m);
+    const std::size_t i = nearest_object(l.estimate.position());
+    const geometry::Pose2 truth = robot_.world().object_pose(i);
+    const auto period = metric_symmetry(robot_.world().object_spec(i));
+    if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
+    row.truth = to_mm(truth);
+    if (auto e = geometry::symmetric_angle_error(l.estimate.theta_rad, truth.theta_rad, period)) {
+      row.error_theta_deg = rad_to_deg(*e);
+    }
+    logger_->log_localisation(row);
+  }
+
+  void on_push_sample(const nodes::PushSampleRecord& s) override {
+    ++pushes_;
+    const std::size_t i = nearest_object(s.object_estimate.position());
+    const geometry::Pose2 truth = robot_.world().object_pose(i);
+    trail_.push_back({i, truth.position(), s.stage});
+    if (logger_ == nullptr) return;
+    db::Sample row;
+    row.time_s = s.time_s;
+    row.ee_x_mm = m_to_mm(s.end_effector.x_m);
+    row.ee_y_mm = m_to_mm(s.end_effector.y_m);
+    row.ee_z_mm = m_to_mm(s.end_effector.z_m);
+    row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
+    row.object = to_mm(truth);
+    row.stage = s.stage;
+    row.contact_depth_mm = m_to_mm(s.contact_depth_m);
+    row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
+    logger_->log_sample(row);
+  }
+
+  const std::vector<Point>& trail() const { return trail_; }
+  std::int64_t pushes() const { return pushes_; }
+
+ private:
+  std::size_t nearest_object(const Eigen::Vector2d& p) const {
+    std::size_t best = 0;
+    double best_d = 1e9;
+    for (std::size_t i = 0; i < robot_.world().object_count(); ++i) {
+      const double d = (robot_.world().object_pose(i).position() - p).norm();
+      if (d < best_d) best_d = d, best = i;
+    }
+    return best;
+  }
+
+  sim::SimRobot& robot_;
+  db::TrialLogger* logger_;
+  std::map<std::string, double> starts_;
+  std::vector<Point> trail_;
+  std::int64_t pushes_ = 0;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Each object's target: the root blackboard's "<name>_target", else "target" for a scene with
+/// one object.
+std::optional<geometry::Pose2> object_target(const bt::Blackboard& bb, const std::string& name, std::size_t count) {
+  for (const std::string& key : {name + "_target", count == 1 ? std::string("target") : std::string()}) {
+    if (key.empty() || !bb.get_entry(key)) continue;
+    try {
+      if (auto p = bb.get<geometry::Pose2>(key)) return p;
+    } catch (const std::exception&) {
+    }
+  }
+  return std::nullopt;
+}
+
+cv::Mat render_picture(const sim::SimRobot& robot, const std::vector<Recorder::Point>& trail,
+                       const std::vector<ObjectMetrics>& metrics) {
+  const cv::Scalar stage_colour[4] = {{200, 0, 200}, {0, 0, 230}, {230, 80, 0}, {0, 170, 0}};  // BGR: 0,1 red,2 blue,3 green
+  std::vector<sim::Overlay> overlays;
+  std::map<std::size_t, Eigen::Vector2d> last;
+  for (const Recorder::Point& p : trail) {
+    auto it = last.find(p.object);
+    if (it == last.end()) {
+      last[p.object] = p.p;
+      continue;
+    }
+    if ((p.p - it->second).norm() < 0.004) continue;
+    sim::Overlay o;
+    o.points_m = {it->second, p.p};
+    o.colour = stage_colour[std::clamp(p.stage, 0, 3)];
+    o.arrows = true;
+    overlays.push_back(o);
+    it->second = p.p;
+  }
+  std::vector<sim::PoseMarker> markers;
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    if (!metrics[i].target) continue;
+    markers.push_back({robot.world().object_spec(i), *metrics[i].target, {0, 160, 0}, metrics[i].name});
+  }
+  return sim::render_overview(robot.world().snapshot(), overlays, markers);
+}
+
+nlohmann::ordered_json opt_json(const std::optional<double>& v, double scale) {
+  return v ? nlohmann::ordered_json(*v * scale) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+void add_sim_options(CLI::App& cmd, SimRunOptions& o) {
+  cmd.add_option("--scene", o.scene_file, "Scene XML (sim backend)");
+  cmd.add_option("--seed", o.seed, "Seed of the scene's randomisation and sensor noise (sim)")->capture_default_str();
+  cmd.add_option("--plot", o.plot_file, "Write the overview with the trajectories to this PNG (sim)");
+  cmd.add_option("--video", o.video_file, "Write an overview video (.avi / .mp4) (sim)");
+  cmd.add_flag("--realtime", o.realtime, "Pace the simulation to the wall clock (sim)");
+  cmd.add_option("--object", o.object, "Use this catalogue object as the scene's first object (sim)");
+  cmd.add_option("--initial", o.initial, "Place the first object at this named <InitialPose> (sim)");
+  cmd.add_option("--db", o.db_file, "Trial database to log to (sim)")->capture_default_str();
+  cmd.add_flag("--no-db", o.no_db, "Do not log to the trial database (sim)");
+  cmd.add_option("--method", o.method, "Method recorded in the trial row (sim)")->capture_default_str();
+}
+
+std::string find_data_file(const std::string& relative) {
+  namespace fs = std::filesystem;
+  for (const fs::path& base : {fs::path(C2F_DATA_DIR_BUILD), fs::path(C2F_DATA_DIR_INSTALL), fs::current_path()}) {
+    if (fs::exists(base / relative)) return (base / relative).string();
+  }
+  return relative;
+}
+
+int run_sim(const RunRequest& req, const SimRunOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (o.scene_file.empty()) throw SimBadInput{"--backend sim needs --scene SCENE.xml"};
+  sim::Scene scene;
+  try {
+    scene = sim::load_scene(o.scene_file);
+    if (!o.object.empty()) {
+      if (scene.objects.empty()) throw SimBadInput{fmt::format("{}: --object: the scene has no object", o.scene_file)};
+      sim::set_object_type(scene, 0, o.object);
+    }
+    if (!o.initial.empty()) sim::set_object_at_initial_pose(scene, 0, o.initial);
+  } catch (const sim::InputError& e) {
+    throw SimBadInput{e.what()};
+  }
+  auto robot = std::make_unique<sim::SimRobot>(scene, o.seed);
+
+  std::optional<db::Database> database;
+  std::unique_ptr<db::TrialLogger> logger;
+  if (!o.no_db) {
+    try {
+      database.emplace(db::Database::open(o.db_file, db::OpenMode::kReadWrite));
+      db::RunInfo run;
+      run.command = req.command_line;
+      run.tree_file = req.tree_file;
+      run.tree_xml = read_text(req.tree_file);
+      run.scene_file = o.scene_file;
+      run.scene_xml = read_text(o.scene_file);
+      run.backend = "sim";
+      run.seed = static_cast<std::int64_t>(o.seed);
+      logger = std::make_unique<db::TrialLogger>(*database, run);
+    } catch (const std::exception& e) {
+      throw SimBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
+    }
+  }
+
+  auto context = std::make_shared<nodes::SkillContext>();
+  context->robot = robot.get();
+  context->models_dir = find_data_file("models");
+  context->workspace.x_min_m = scene.table.x_min_m;
+  context->workspace.x_max_m = scene.table.x_max_m;
+  context->workspace.y_min_m = scene.table.y_min_m;
+  context->workspace.y_max_m = scene.table.y_max_m;
+  context->workspace.radius_min_m = robot->arm().workspace().radius_min_m;
+  context->workspace.radius_max_m = robot->arm().workspace().radius_max_m;
+  Recorder recorder(*robot, logger.get());
+  context->events = &recorder;
+
+  auto clock = std::make_shared<bt::ManualClock>(robot->now_s());
+  bt::Factory factory;
+  factory.set_clock(clock);
+  nodes::register_skills(factory, context);
+  bt::Tree tree = [&] {
+    try {
+      return factory.create_tree_from_file(req.tree_file);
+    } catch (const bt::LoadError& e) {
+      throw SimBadInput{e.what()};
+    }
+  }();
+  auto write = [&](const std::string& key, const std::string& value, const std::string& where) {
+    try {
+      tree.root_blackboard()->set_from_string(key, value);
+    } catch (const std::exception& e) {
+      throw SimBadInput{fmt::format("{} {}={}: {}", where, key, value, e.what())};
+    }
+  };
+  for (const auto& [k, v] : scene.blackboard) write(k, v, o.scene_file + ": <Blackboard>");
+  for (const auto& [k, v] : req.sets) write(k, v, "--set");
+
+  std::shared_ptr<db::BtTransitionLogger> observer;
+  if (logger) {
+    observer = std::make_shared<db::BtTransitionLogger>(*logger);
+    tree.add_observer(observer);
+    db::TrialInfo info;
+    info.trial_index = 0;
+    info.method = o.method;
+    info.object = robot->world().object_count() == 1 ? robot->world().object_spec(0).name : "task";
+    info.seed = static_cast<std::int64_t>(o.seed);
+    if (robot->world().object_count() >= 1) {
+      for (const auto& v : robot->world().object_spec(0).footprint_m) info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
+      info.initial = to_mm(robot->world().object_pose(0));
+      if (auto t = object_target(*tree.root_blackboard(), robot->world().object_name(0), robot->world().object_count())) {
+        info.target = to_mm(*t);
+      }
+    }
+    logger->begin_trial(info);
+  }
+  if (req.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(req.json ? stderr : stdout));
+
+  std::unique_ptr<sim::VideoRecorder> video;
+  if (!o.video_file.empty()) {
+    try {
+      video = std::make_unique<sim::VideoRecorder>(o.video_file, 25.0);
+    } catch (const std::exception& e) {
+      throw SimBadInput{e.what()};
+    }
+  }
+  ExecutorOptions options;
+  options.tick_period_s = req.tick_period_s;
+  options.max_ticks = req.max_ticks > 0 ? req.max_ticks : static_cast<std::int64_t>(600.0 / req.tick_period_s);
+  Executor executor(tree, clock, options);
+  std::int64_t tick = 0;
+  const int frame_every = std::max(1, static_cast<int>(std::lround(0.04 / req.tick_period_s)));
+  executor.set_between_ticks([&](double period_s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    robot->advance(period_s);
+    if (video && tick % frame_every == 0) {
+      std::vector<Recorder::Point> none;
+      video->write(render_picture(*robot, recorder.trail(), {}));
+    }
+    ++tick;
+    if (o.realtime) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(period_s));
+  });
+  ExecutionResult result;
+  std::string error;
+  try {
+    result = executor.run();
+  } catch (const std::exception& e) {
+    error = fmt::format("{}: error while ticking: {}", req.tree_file, e.what());
+    result.status = bt::NodeStatus::kFailure;
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double sim_s = robot->now_s();
+
+  std::string reason = error;
+  if (reason.empty() && !robot->fault().empty()) reason = "fault: " + robot->fault();
+  if (reason.empty() && result.status != bt::NodeStatus::kSuccess) {
+    reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : context->last_failure;
+    if (reason.empty()) reason = "the tree returned FAILURE";
+  }
+
+  const auto boxes = box_interiors(scene.walls);
+  std::vector<ObjectMetrics> metrics;
+  const std::size_t n = robot->world().object_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    metrics.push_back(object_metrics(robot->world().object_name(i), robot->world().object_spec(i),
+                                     robot->world().object_pose(i),
+                                     object_target(*tree.root_blackboard(), robot->world().object_name(i), n), boxes));
+  }
+  const bool success = result.status == bt::NodeStatus::kSuccess && error.empty() && robot->fault().empty();
+
+  if (!o.plot_file.empty()) {
+    const cv::Mat picture = render_picture(*robot, recorder.trail(), metrics);
+    if (!cv::imwrite(o.plot_file, picture)) throw SimBadInput{fmt::format("--plot {}: cannot write the image", o.plot_file)};
+  }
+  if (logger) {
+    db::TrialResult r;
+    r.final_pose = to_mm(metrics.empty() ? geometry::Pose2{} : metrics[0].final_pose);
+    if (!metrics.empty()) {
+      if (metrics[0].err_x_m) r.error_x_mm = m_to_mm(*metrics[0].err_x_m);
+      if (metrics[0].err_y_m) r.error_y_mm = m_to_mm(*metrics[0].err_y_m);
+      if (metrics[0].err_theta_rad) r.error_theta_deg = rad_to_deg(*metrics[0].err_theta_rad);
+    }
+    r.status = success ? db::TrialStatus::kSuccess : (robot->fault().empty() ? db::TrialStatus::kFailure : db::TrialStatus::kFault);
+    r.reason = reason;
+    r.sim_time_s = sim_s;
+    r.wall_time_s = wall_s;
+    r.ticks = result.ticks;
+    r.pushes = recorder.pushes();
+    try {
+      logger->end_trial(r);
+      logger->finish_run(success ? db::RunStatus::kFinished : db::RunStatus::kFailed);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "warning: --db {}: {}\n", o.db_file, e.what());
+    }
+  }
+
+  if (req.json) {
+    nlohmann::ordered_json out;
+    out["status"] = success ? "SUCCESS" : "FAILURE";
+    out["ticks"] = result.ticks;
+    out["sim_time_s"] = sim_s;
+    out["wall_time_s"] = wall_s;
+    nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+    for (const ObjectMetrics& m : metrics) {
+      nlohmann::ordered_json j;
+      j["name"] = m.name;
+      j["x_mm"] = m_to_mm(m.final_pose.x_m);
+      j["y_mm"] = m_to_mm(m.final_pose.y_m);
+      j["theta_deg"] = rad_to_deg(m.final_pose.theta_rad);
+      if (m.target) {
+        j["target"] = {{"x_mm", m_to_mm(m.target->x_m)}, {"y_mm", m_to_mm(m.target->y_m)}, {"theta_deg", rad_to_deg(m.target->theta_rad)}};
+      } else {
+        j["target"] = nullptr;
+      }
+      j["err_x_mm"] = opt_json(m.err_x_m, 1e3);
+      j["err_y_mm"] = opt_json(m.err_y_m, 1e3);
+      j["err_theta_deg"] = opt_json(m.err_theta_rad, 180.0 / geometry::kPi);
+      j["inside_box"] = m.inside_box ? nlohmann::ordered_json(*m.inside_box) : nlohmann::ordered_json(nullptr);
+      objects.push_back(j);
+    }
+    out["objects"] = objects;
+    out["reason"] = success ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(reason);
+    fmt::print("{}\n", out.dump());
+  } else {
+    fmt::print("{} after {} ticks: {:.2f} s simulated in {:.2f} s wall ({:.0f}x real time)\n",
+               success ? "SUCCESS" : "FAILURE", result.ticks, sim_s, wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
+    if (!success) fmt::print("reason: {}\n", reason);
+    for (const ObjectMetrics& m : metrics) {
+      fmt::print("  {:<10} at ({:7.1f}, {:7.1f}) mm {:6.1f} deg", m.name, m_to_mm(m.final_pose.x_m),
+                 m_to_mm(m.final_pose.y_m), rad_to_deg(m.final_pose.theta_rad));
+      if (m.err_x_m) fmt::print("  error x {:+.1f} mm y {:+.1f} mm", m_to_mm(*m.err_x_m), m_to_mm(*m.err_y_m));
+      if (m.err_theta_rad) fmt::print(" theta {:+.1f} deg", rad_to_deg(*m.err_theta_rad));
+      if (m.inside_box) fmt::print("  {}", *m.inside_box ? "inside the box" : "NOT inside the box");
+      fmt::print("\n");
+    }
+    if (!o.plot_file.empty()) fmt::print("picture: {}\n", o.plot_file);
+    if (logger) fmt::print("logged to {} (run {})\n", o.db_file, logger->run_id());
+  }
+  return success ? 0 : 1;
+}
+
+}  // namespace c2f::app

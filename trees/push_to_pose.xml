@@ -1,0 +1,18 @@
+<?xml version="1.0"?>
+<!-- The multi-stage coarse-to-fine push of one object (paper Fig. 4-5): vision brings the arm
+     above the object, then three tactile pushing stages with a relocalisation before the last.
+     Ports (root blackboard): target "x;y;theta" (mm, deg); look_from "x;y;z;r" (optional: the
+     arm's pose at the start). The scene's <Blackboard> sets them; --set overrides. -->
+<root BTCPP_format="4" main_tree_to_execute="PushToPose">
+  <BehaviorTree ID="PushToPose">
+    <Sequence>
+      <CoarseReach look_from="{look_from}" object_pose="{object_pose}" object_size="{object_size}"/>
+      <InitialPushPose object_pose="{object_pose}" object_size="{object_size}" target="{target}" push_pose="{push_pose}"/>
+      <PushStage1 target="{target}" radius_mm="30"/>
+      <PushStage2 target="{target}"/>
+      <Relocalise look_at="{object_estimate}" object_pose="{object_pose}" object_size="{object_size}"/>
+      <PushStage3 target="{target}" object_pose="{object_pose}"/>
+      <Retract height_mm="150"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
