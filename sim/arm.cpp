@@ -18,7 +18,7 @@ std::string Workspace::check(const Pose4& p) const {
     return "pose is not finite";
   const double radius = std::hypot(p.x_m, p.y_m);
   if (radius < radius_min_m)
-    return fmt::format("radius {:.1f} mm from the base axis is inside the workspace (radius >= {:.0f} mm)", m_to_mm(radius), m_to_mm(radius_min_m));
+    return fmt::format("radius {:.1f} mm from the base axis is too close to it (radius >= {:.0f} mm)", m_to_mm(radius), m_to_mm(radius_min_m));
   if (radius > radius_max_m)
     return fmt::format("radius {:.1f} mm from the base axis is outside the workspace (radius <= {:.0f} mm)", m_to_mm(radius), m_to_mm(radius_max_m));
   if (p.z_m < z_min_m)

@@ -37,6 +37,9 @@ struct ObjectSpec {
   double mass_kg = 0;
   /// Coulomb friction coefficient against the table (and walls).
   double friction = 0.5;
+  /// Rolling resistance as a lever arm (metres): the table resists rolling with a torque up to
+  /// rolling_resistance_m x normal force. Matters for spheres (an apple is not a ball).
+  double rolling_resistance_m = 0;
   Colour colour;
   /// Where it was defined ("sim/objects.xml:12").
   std::string defined_at;
@@ -65,7 +68,7 @@ struct Catalogue {
 ///   polygon_prism:  vertices_mm="x,y;x,y;..." (convex; any winding) height_mm
 ///   cylinder:       radius_mm height_mm
 ///   sphere:         radius_mm
-/// plus mass_kg, friction, colour="#rrggbb".
+/// plus mass_kg, friction, colour="#rrggbb", and optionally rolling_mm (rolling resistance).
 Catalogue load_catalogue(const std::string& path);
 
 }  // namespace c2f::sim

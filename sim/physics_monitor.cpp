@@ -32,6 +32,8 @@ std::string check_physics(const World& world, const PhysicsLimits& limits) {
   if (s.max_sensor_penetration_m > limits.max_sensor_penetration_m)
     return fmt::format("the tactile dome is pressed {:.1f} mm into an object (limit {:.1f} mm)", m_to_mm(s.max_sensor_penetration_m),
                        m_to_mm(limits.max_sensor_penetration_m));
+  if (s.max_sensor_wall_penetration_m > limits.max_sensor_wall_penetration_m)
+    return fmt::format("the end effector hit a wall ({:.1f} mm deep)", m_to_mm(s.max_sensor_wall_penetration_m));
   return {};
 }
 

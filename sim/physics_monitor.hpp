@@ -12,6 +12,8 @@ struct PhysicsLimits {
   double max_penetration_m = 0.005;
   /// Deepest allowed indentation of the dome into an object (metres).
   double max_sensor_penetration_m = 0.012;
+  /// Deepest allowed overlap of the end effector with a wall (metres).
+  double max_sensor_wall_penetration_m = 0.002;
   /// Objects whose centre falls this far below the table have fallen off (metres).
   double fall_height_m = 0.02;
 };

@@ -30,7 +30,7 @@ geometry::Pose4 SimRobot::end_effector_pose() const { return arm_.pose(); }
 
 double SimRobot::now_s() const { return world_->time_s(); }
 
-std::string SimRobot::fault() const { return fault_; }
+std::string SimRobot::fault() const { return fault_.empty() ? arm_.last_fault() : fault_; }
 
 robot::CameraCalibration SimRobot::camera_calibration() const {
   robot::CameraCalibration c;
@@ -68,7 +68,7 @@ cv::Mat SimRobot::tactile_depth_m() const {
 }
 
 void SimRobot::step() {
-  if (!fault_.empty()) return;
+  if (!fault_.empty()) return;  // a physics failure freezes the simulation
   const geometry::Pose4 now = arm_.pose();
   arm_.update(world_->time_s() + world_->step_s());
   world_->set_end_effector_motion(now, arm_.pose());

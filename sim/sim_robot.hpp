@@ -34,7 +34,9 @@ class SimRobot final : public robot::Robot {
   cv::Mat tactile_image() override;
   robot::TactileCalibration tactile_calibration() const override;
   double now_s() const override;
-  /// A physics failure (NaN, object off the table, deep interpenetration) or an arm fault.
+  /// A physics failure (NaN, object off the table, deep interpenetration, the end effector in a
+  /// wall), or the arm stopping at the workspace boundary in velocity mode (until the next
+  /// command).
   std::string fault() const override;
 
   // Simulation control and ground truth (harness, tests, metrics: not for skills).

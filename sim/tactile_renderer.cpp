@@ -8,10 +8,57 @@ namespace c2f::sim {
 
 namespace {
 
+/// A solid seen from the sensor: its frame, and for prisms the half-spaces n.p <= d with the
+/// ray's terms precomputed (the ray origin is affine in the pixel's (y, z)).
 struct Solid {
-  const ObjectSpec* spec;
+  const ObjectSpec* spec = nullptr;
   ObjectSpec owned;
   Eigen::Isometry3d X_OS;  // sensor frame in the solid's frame
+  struct Plane {
+    double c0, cy, cz;  // d - n.o = c0 + cy y + cz z
+    double denom;       // n.dir
+  };
+  std::vector<Plane> planes;
+
+  const ObjectSpec& shape() const { return spec ? *spec : owned; }
+
+  void prepare(double R) {
+    const ObjectSpec& s = shape();
+    if (!s.is_prism()) return;
+    const Eigen::Vector3d o0 = X_OS * Eigen::Vector3d(-R, 0, 0);
+    const Eigen::Vector3d ey = X_OS.linear().col(1), ez = X_OS.linear().col(2), dir = X_OS.linear().col(0);
+    auto add = [&](const Eigen::Vector3d& n, double d) { planes.push_back({d - n.dot(o0), -n.dot(ey), -n.dot(ez), n.dot(dir)}); };
+    add({0, 0, 1}, s.height_m);
+    add({0, 0, -1}, 0.0);
+    const auto& fp = s.footprint_m;
+    for (std::size_t i = 0; i < fp.size(); ++i) {
+      const Eigen::Vector2d e = (fp[(i + 1) % fp.size()] - fp[i]).normalized();
+      const Eigen::Vector3d n(e.y(), -e.x(), 0);
+      add(n, n.x() * fp[i].x() + n.y() * fp[i].y());
+    }
+  }
+
+  /// Entry distance along +x_S from x_S = -R at pixel (y, z), or a negative value for a miss.
+  double entry(double y, double z, double R) const {
+    if (planes.empty()) {
+      const Eigen::Vector3d o = X_OS * Eigen::Vector3d(-R, y, z);
+      const auto t = ray_entry(shape(), o, X_OS.linear().col(0));
+      return t ? *t : -1.0;
+    }
+    double t_in = 0, t_out = 1e9;
+    for (const Plane& p : planes) {
+      const double num = p.c0 + p.cy * y + p.cz * z;
+      if (std::abs(p.denom) < 1e-15) {
+        if (num < 0) return -1.0;
+        continue;
+      }
+      const double t = num / p.denom;
+      if (p.denom < 0) t_in = std::max(t_in, t);
+      else t_out = std::min(t_out, t);
+      if (t_in > t_out) return -1.0;
+    }
+    return t_in;
+  }
 };
 
 }  // namespace
@@ -28,7 +75,11 @@ cv::Mat tactile_depth_map(const CellSnapshot& cell, const Eigen::Isometry3d& X_T
     const Eigen::Vector3d centre = X_TO * Eigen::Vector3d(0, 0, half_h);
     const double bound = std::hypot(spec.bounding_radius_m(), half_h);
     if ((centre - p_TS).norm() > bound + R) return;
-    Solid s{own ? nullptr : &spec, own ? spec : ObjectSpec{}, X_TO.inverse() * X_TS};
+    Solid s;
+    if (own) s.owned = spec;
+    else s.spec = &spec;
+    s.X_OS = X_TO.inverse() * X_TS;
+    s.prepare(R);
     solids.push_back(std::move(s));
   };
   for (const ObjectState& o : cell.objects) consider(o.spec, o.X_TableObject, false);
@@ -42,6 +93,7 @@ cv::Mat tactile_depth_map(const CellSnapshot& cell, const Eigen::Isometry3d& X_T
   const double pitch = 2 * R / N;
   for (int row = 0; row < N; ++row) {
     const double z = R - (row + 0.5) * pitch;
+    double* out = depth.ptr<double>(row);
     for (int col = 0; col < N; ++col) {
       const double y = R - (col + 0.5) * pitch;
       const double r2 = R * R - y * y - z * z;
@@ -50,12 +102,10 @@ cv::Mat tactile_depth_map(const CellSnapshot& cell, const Eigen::Isometry3d& X_T
       // Ray from the back of the dome (x = -R) along +x_S.
       double x_surface = x_dome;
       for (const Solid& s : solids) {
-        const ObjectSpec& spec = s.spec ? *s.spec : s.owned;
-        const Eigen::Vector3d o = s.X_OS * Eigen::Vector3d(-R, y, z);
-        const Eigen::Vector3d d = s.X_OS.linear().col(0);
-        if (auto t = ray_entry(spec, o, d)) x_surface = std::min(x_surface, -R + *t);
+        const double t = s.entry(y, z, R);
+        if (t >= 0) x_surface = std::min(x_surface, -R + t);
       }
-      depth.at<double>(row, col) = x_dome - x_surface;
+      out[col] = x_dome - x_surface;
     }
   }
   return depth;

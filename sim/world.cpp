@@ -189,7 +189,16 @@ Eigen::Isometry3d World::object_isometry(std::size_t i) const {
   Eigen::Matrix3d rot;
   rot << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
   X.linear() = rot;
-  X.translation() = Eigen::Vector3d(p[0], p[1], p[2]) - rot.col(2) * b.com_height_m;
+  const Eigen::Vector3d com(p[0], p[1], p[2]);
+  if (b.spec.shape == ShapeKind::kSphere) {
+    // A sphere rolls: O stays straight below its centre, upright, turned by the body's heading.
+    const double yaw = std::atan2(rot(1, 0), rot(0, 0));
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X.translation() = com - Eigen::Vector3d(0, 0, b.com_height_m);
+    return X;
+  }
+  // O sits below the centre of mass along the body's z axis.
+  X.translation() = com - rot.col(2) * b.com_height_m;
   return X;
 }
 
@@ -229,7 +238,16 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
   const auto* ta = static_cast<const GeomTag*>(dGeomGetData(ga));
   const auto* tb = static_cast<const GeomTag*>(dGeomGetData(gb));
   const bool a_obj = ta->kind == Kind::kObject, b_obj = tb->kind == Kind::kObject;
-  if (!a_obj && !b_obj) return;  // static/kinematic pairs: nothing to simulate
+  if (!a_obj && !b_obj) {
+    // Static and kinematic geoms exert nothing on each other, but the end effector driving
+    // into a wall is a failure the monitor reports.
+    const bool sensor_wall = (ta->kind == Kind::kSensor && tb->kind == Kind::kWall) ||
+                             (ta->kind == Kind::kWall && tb->kind == Kind::kSensor);
+    dContactGeom c;
+    if (sensor_wall && dCollide(ga, gb, 1, &c, sizeof(dContactGeom)) > 0)
+      stats_.max_sensor_wall_penetration_m = std::max(stats_.max_sensor_wall_penetration_m, c.depth);
+    return;
+  }
   // Order so that `ga` is an object.
   if (!a_obj) {
     std::swap(ga, gb);
@@ -286,6 +304,11 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
       c.fdir1[0] = dir.x();
       c.fdir1[1] = dir.y();
       c.fdir1[2] = dir.z();
+    }
+    if (oa.spec.rolling_resistance_m > 0 && !sensor) {
+      c.surface.mode |= dContactRolling;
+      c.surface.rho = c.surface.rho2 = oa.spec.rolling_resistance_m;
+      c.surface.rhoN = 0;
     }
     dJointID j = dJointCreateContact(world_, contacts_, &c);
     dJointAttach(j, ba, bb);

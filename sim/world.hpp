@@ -32,6 +32,8 @@ struct ContactStats {
   std::vector<std::string> const* names = nullptr;
   /// Deepest penetration of the dome into an object (metres).
   double max_sensor_penetration_m = 0;
+  /// Deepest overlap of the end effector with a wall (metres; walls do not stop it).
+  double max_sensor_wall_penetration_m = 0;
   int sensor_contacts = 0;
   /// Total contact force on the end effector from objects, table frame (N).
   Eigen::Vector3d sensor_force_n = Eigen::Vector3d::Zero();

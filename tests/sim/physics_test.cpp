@@ -125,5 +125,14 @@ TEST(PhysicsMonitor, ReportsTheDomeCrushingAnObject) {
   EXPECT_NE(out.reason.find("tactile dome is pressed"), std::string::npos) << out.reason;
 }
 
+TEST(PhysicsMonitor, ReportsTheEndEffectorInAWall) {
+  Scene s = single();
+  s.walls.push_back({"w", {0.24, 0.10, 0.0}, 0.1, 0.01, 0.05});
+  SimRobot robot(s, 1);
+  const PushOutcome out = run_straight_push(robot, {0.215, 0.06, geometry::deg_to_rad(90), 0.06, 0.05, 0.0});
+  EXPECT_FALSE(out.ok);
+  EXPECT_NE(out.reason.find("hit a wall"), std::string::npos) << out.reason;
+}
+
 }  // namespace
 }  // namespace c2f::sim
