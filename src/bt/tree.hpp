@@ -14,6 +14,8 @@
 
 namespace c2f::bt {
 
+/// Not thread-safe: tick, halt and observe from one thread. Move-only; destroying a RUNNING
+/// tree halts it first.
 class Tree {
  public:
   Tree(Tree&&) noexcept;

@@ -29,7 +29,9 @@ std::string read_text(const fs::path& path, bool& ok) {
 fs::path canonical_or_absolute(const fs::path& p) {
   std::error_code ec;
   fs::path c = fs::weakly_canonical(p, ec);
-  return ec ? fs::absolute(p) : c;
+  if (!ec) return c;
+  fs::path a = fs::absolute(p, ec);
+  return ec ? p : a;
 }
 
 }  // namespace
