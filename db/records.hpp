@@ -31,7 +31,7 @@ struct RunInfo {
 
 /// What is known about a trial before it runs.
 struct TrialInfo {
-  int trial_index = 0;       ///< unique within its run
+  int trial_index = -1;      ///< unique within its run; < 0: the run's next free index
   std::string method;        ///< coarse | single | multi | task | ...
   std::string object;        ///< catalogue name
   std::optional<int> position_index;     ///< the protocol's initial position, if any

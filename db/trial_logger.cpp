@@ -118,7 +118,8 @@ void TrialLogger::prepare_statements() {
       "INSERT INTO trials (run_id, trial_index, method, object, position_index, orientation_index, seed, "
       "object_outline, initial_x_mm, initial_y_mm, initial_theta_deg, target_x_mm, target_y_mm, target_theta_deg, "
       "final_x_mm, final_y_mm, final_theta_deg, error_x_mm, error_y_mm, error_theta_deg, status, reason, "
-      "sim_time_s, wall_time_s, ticks, pushes) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
+      "sim_time_s, wall_time_s, ticks, pushes) VALUES (?1, CASE WHEN ?2 >= 0 THEN ?2 ELSE (SELECT "
+      "COALESCE(MAX(trial_index), -1) + 1 FROM trials WHERE run_id = ?1) END, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
       "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26)"));
   statements_.push_back(database_->prepare(
       "INSERT INTO transitions (trial_id, seq, time_s, uid, path, type, previous, current) "
@@ -163,10 +164,18 @@ void TrialLogger::log_transition(TransitionRow&& row) {
 }
 
 void TrialLogger::log_skill_event(const SkillEvent& event) {
+  if (event.result != "success" && event.result != "failure" && event.result != "halted" && event.result != "fault" &&
+      event.result != "running") {
+    throw DbError(fmt::format("skill event of {}: result '{}' is not success, failure, halted, fault or running",
+                              event.path, event.result));
+  }
   if (trial_open_) buffer_.skill_events.push_back(event); else ++dropped_rows_;
 }
 
 void TrialLogger::log_localisation(const Localisation& localisation) {
+  if (localisation.kind != "coarse" && localisation.kind != "relocalise") {
+    throw DbError(fmt::format("localisation kind '{}' is not coarse or relocalise", localisation.kind));
+  }
   if (trial_open_) buffer_.localisations.push_back(localisation); else ++dropped_rows_;
 }
 

@@ -58,7 +58,9 @@ class TrialLogger {
   bool trial_open() const { return trial_open_; }
   void log_transition(const TransitionRow& row);
   void log_transition(TransitionRow&& row);
+  /// Throws DbError at once (not at end_trial) for a result outside the schema's set.
   void log_skill_event(const SkillEvent& event);
+  /// Throws DbError at once for a kind other than coarse / relocalise.
   void log_localisation(const Localisation& localisation);
   void log_sample(const Sample& sample);
   /// Writes the open trial and its rows in one transaction; returns the trial's id.

@@ -76,6 +76,28 @@ TEST(TrialLogger, FailedTrialLeavesNothing) {
   EXPECT_EQ(count(database, "transitions"), "8");
 }
 
+TEST(TrialLogger, NextFreeIndexAndEarlyValidation) {
+  ScratchDir dir;
+  auto database = Database::open(dir.file("t.db"), OpenMode::kReadWrite);
+  TrialLogger logger(database, RunInfo{});
+  testing::log_counted_trial(logger, 4, 1, 1);
+  TrialInfo info;  // trial_index < 0: next free
+  info.method = "task";
+  info.object = "box";
+  logger.begin_trial(info);
+  SkillEvent bad;
+  bad.path = "Main/Push";
+  bad.result = "SUCCESS";
+  EXPECT_THROW(logger.log_skill_event(bad), DbError);
+  Localisation wrong;
+  wrong.kind = "fine";
+  EXPECT_THROW(logger.log_localisation(wrong), DbError);
+  const std::int64_t id = logger.end_trial(TrialResult{});
+  EXPECT_EQ(get_trial(database, id).info.trial_index, 5);
+  logger.begin_trial(info);
+  EXPECT_EQ(get_trial(database, logger.end_trial(TrialResult{})).info.trial_index, 6);
+}
+
 TEST(TrialLogger, DiscardAndDroppedRows) {
   ScratchDir dir;
   auto database = Database::open(dir.file("t.db"), OpenMode::kReadWrite);
