@@ -18,4 +18,7 @@ void add_nodes_command(CLI::App& app, CommandContext& context);
 void add_run_command(CLI::App& app, CommandContext& context);
 void add_scene_command(CLI::App& app, CommandContext& context);
 
+void add_collect_command(CLI::App& app, CommandContext& context);
+void add_train_command(CLI::App& app, CommandContext& context);
+void add_eval_command(CLI::App& app, CommandContext& context);
 }  // namespace c2f::app

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 
 namespace c2f::perception {
@@ -49,7 +50,7 @@ geometry::Pose4 CoarseReachPlanner::apply(const geometry::Pose4& ee, const Bottl
   }
   const double c = std::cos(ee.r_rad), s = std::sin(ee.r_rad);
   return {ee.x_m + c * dx - s * dy, ee.y_m + s * dx + c * dy, ee.z_m + dz,
-          ee.r_rad + gain * t.dtheta_rad};
+          geometry::wrap_angle(ee.r_rad + gain * t.dtheta_rad)};
 }
 
 CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCalibration& camera,
@@ -123,7 +124,7 @@ CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCal
   }
   ++g_steps_;
   s.phase = phase_;
-  s.target = apply(ee, s.prediction, 1.0, false);
+  s.target = apply(ee, s.prediction, params_.g_gain, false);
   return s;
 }
 

@@ -35,10 +35,12 @@ struct CoarseReachParams {
   double f_gain = 0.8;
   double max_step_m = 0.10;
   /// g has converged when its predicted move is below these.
-  double converged_xy_m = 0.0003;
-  double converged_theta_rad = 0.005;
-  int max_f_steps = 15;
-  int max_g_steps = 8;
+  double converged_xy_m = 0.0015;
+  double converged_theta_rad = 0.05;
+  /// Fraction of g's predicted move taken per step (damps its noise near the bottleneck).
+  double g_gain = 0.7;
+  int max_f_steps = 20;
+  int max_g_steps = 6;
   /// The height probe's second view, this much above the bottleneck.
   double probe_rise_m = 0.05;
   /// Added to the blob rectangle's sides (see locate_object); from the model file.

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "geometry/units.hpp"
 #include "perception/model_error.hpp"
@@ -14,7 +16,7 @@ cv::Mat tactile_features(const cv::Mat& tactile, const robot::TactileCalibration
   cv::Mat small;
   cv::resize(tactile, small, cv::Size(kTactileFeatureSide, kTactileFeatureSide), 0, 0,
              cv::INTER_AREA);
-  cv::Mat row(1, kTactileFeatureCount, CV_32F);
+  cv::Mat row(1, kTactileFeatureCount, CV_32F, cv::Scalar(0));
   for (int i = 0; i < kTactileFeatureSide * kTactileFeatureSide; ++i) {
     row.at<float>(0, i) = small.data[i] / 255.0f;
   }
@@ -23,10 +25,59 @@ cv::Mat tactile_features(const cv::Mat& tactile, const robot::TactileCalibration
   // The geometric estimate with no threshold, so it is defined for every image.
   GeometricTactileEstimator geometric(0);
   const ContactPose g = geometric.estimate(tactile, calib);
+
+  const int n = tactile.rows;
+  const double R = calib.dome_radius_m;
+  const double per_level_mm = geometry::m_to_mm(calib.depth_full_scale_m) / 255.0;
+  double peak_w = 0, peak_y = 0, peak_z = 0;
+  double w = 0, cy = 0, cz = 0, syy = 0, szz = 0, syz = 0, area = 0;
+  const double pixel_cm2 = std::pow(geometry::m_to_mm(2 * R / n) / 10, 2);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const int v = tactile.at<uchar>(r, c);
+      if (v == 0) continue;
+      const cv::Point2d yz = tactile_pixel_yz(r, c, n, R);
+      const double y_mm = geometry::m_to_mm(yz.x), z_mm = geometry::m_to_mm(yz.y);
+      w += v, cy += v * y_mm, cz += v * z_mm;
+      syy += v * y_mm * y_mm, szz += v * z_mm * z_mm, syz += v * y_mm * z_mm;
+      area += pixel_cm2;
+      if (v >= 0.8 * max_value) peak_w += v, peak_y += v * y_mm, peak_z += v * z_mm;
+    }
+  }
+  if (w > 0) {
+    cy /= w, cz /= w;
+    syy = syy / w - cy * cy, szz = szz / w - cz * cz, syz = syz / w - cy * cz;
+  }
+  if (peak_w > 0) peak_y /= peak_w, peak_z /= peak_w;
+  // RMS distance of the reconstructed surface from the fitted plane.
+  double rms = 0;
+  int count = 0;
+  const double tan_a = std::tan(g.angle_rad);
+  double offset = 0;
+  std::vector<std::pair<double, double>> surface;  // (y mm, x mm)
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const int v = tactile.at<uchar>(r, c);
+      if (v == 0 || v == 255) continue;
+      const cv::Point2d yz = tactile_pixel_yz(r, c, n, R);
+      const double rho2 = yz.x * yz.x + yz.y * yz.y;
+      if (rho2 >= R * R) continue;
+      const double x_mm = geometry::m_to_mm(std::sqrt(R * R - rho2)) - v * per_level_mm;
+      surface.emplace_back(geometry::m_to_mm(yz.x), x_mm + tan_a * geometry::m_to_mm(yz.x));
+      offset += surface.back().second;
+    }
+  }
+  if (!surface.empty()) {
+    offset /= static_cast<double>(surface.size());
+    for (const auto& [y, x] : surface) rms += (x - offset) * (x - offset), ++count;
+    rms = std::sqrt(rms / count);
+  }
+  const double patch[kTactilePatchFeatureCount] = {
+      max_value / 255.0, geometry::m_to_mm(g.depth_m), geometry::rad_to_deg(g.angle_rad),
+      peak_y, peak_z, cy, cz, area, syy / 100, szz / 100, syz / 100, rms,
+      geometry::rad_to_deg(std::asin(std::clamp(peak_y / geometry::m_to_mm(R), -1.0, 1.0)))};
   const int base = kTactileFeatureSide * kTactileFeatureSide;
-  row.at<float>(0, base) = static_cast<float>(max_value / 255.0);
-  row.at<float>(0, base + 1) = static_cast<float>(geometry::m_to_mm(g.depth_m));
-  row.at<float>(0, base + 2) = static_cast<float>(geometry::rad_to_deg(g.angle_rad));
+  for (int i = 0; i < kTactilePatchFeatureCount; ++i) row.at<float>(0, base + i) = static_cast<float>(patch[i]);
   return row;
 }
 

@@ -11,11 +11,19 @@ namespace c2f::perception {
 /// Model kind in the file (models/tactile_posenet.yml).
 inline constexpr const char* kTactileModelKind = "tactile_posenet";
 /// The tactile image is resized (INTER_AREA) to this many pixels a side for the features.
-constexpr int kTactileFeatureSide = 16;
-/// 16 x 16 image + (max level, geometric depth, geometric angle).
-constexpr int kTactileFeatureCount = kTactileFeatureSide * kTactileFeatureSide + 3;
+constexpr int kTactileFeatureSide = 8;
+/// Patch features after the image: see tactile_features().
+constexpr int kTactilePatchFeatureCount = 13;
+constexpr int kTactileFeatureCount = kTactileFeatureSide * kTactileFeatureSide + kTactilePatchFeatureCount;
+/// Indices of the geometric estimate among the features (depth mm, angle deg).
+constexpr int kTactileGeometricDepthIndex = kTactileFeatureSide * kTactileFeatureSide + 1;
+constexpr int kTactileGeometricAngleIndex = kTactileFeatureSide * kTactileFeatureSide + 2;
 
-/// The learned estimator's input row (1 x kTactileFeatureCount, CV_32F).
+/// The learned estimator's input row (1 x kTactileFeatureCount, CV_32F): the 8 x 8 image (0..1),
+/// then max level / 255, geometric depth (mm) and angle (deg), the peak's y, z (mm, centroid of
+/// pixels within 80 % of the max), the patch's depth-weighted centroid y, z (mm), its area
+/// (cm²), its depth-weighted spread var(y), var(z), cov(y, z) (cm²), the plane fit's RMS
+/// residual (mm) and asin(y_peak / R) (deg).
 cv::Mat tactile_features(const cv::Mat& tactile, const robot::TactileCalibration& calib);
 
 class LearnedTactileEstimator : public TactileEstimator {

@@ -25,6 +25,18 @@ cv::Mat normalise(const cv::Mat& data, const cv::Mat& mean, const cv::Mat& scale
   return out / cv::repeat(scale, data.rows, 1);
 }
 
+/// Standardised inputs, clipped to ±kInputClip: a feature that is almost always constant (an
+/// image corner the contact rarely reaches) must not become a 100-sigma outlier.
+constexpr double kInputClip = 4.0;
+/// One unit of MLP output is this many standard deviations of the linear part's residual.
+constexpr double kResidualUnit = 3.0;
+cv::Mat normalise_inputs(const cv::Mat& data, const cv::Mat& mean, const cv::Mat& scale) {
+  cv::Mat out = normalise(data, mean, scale);
+  cv::min(out, kInputClip, out);
+  cv::max(out, -kInputClip, out);
+  return out;
+}
+
 cv::Mat with_bias(const cv::Mat& x) {
   cv::Mat out;
   cv::hconcat(x, cv::Mat::ones(x.rows, 1, CV_32F), out);
@@ -56,7 +68,7 @@ MlpRegressor MlpRegressor::train(const cv::Mat& inputs, const cv::Mat& outputs,
   cv::theRNG().state = params.seed;
   // Inputs are standardised here; OpenCV maps the (standardised) outputs onto the sigmoid's
   // range itself and stores that scaling with the network.
-  const cv::Mat x = normalise(inputs, r.input_mean_, r.input_scale_);
+  const cv::Mat x = normalise_inputs(inputs, r.input_mean_, r.input_scale_);
   const cv::Mat y = normalise(outputs, r.output_mean_, r.output_scale_);
   // Ridge least squares: (Xb' Xb + λ I) W = Xb' Y, in double for conditioning.
   cv::Mat xb, yd;
@@ -70,19 +82,24 @@ MlpRegressor MlpRegressor::train(const cv::Mat& inputs, const cv::Mat& outputs,
   cv::Mat residual = y - with_bias(x) * r.linear_;
   cv::Mat unused_mean;
   column_stats(residual, unused_mean, r.residual_scale_);
-  residual = residual / cv::repeat(r.residual_scale_, residual.rows, 1);
+  // The MLP's targets: residuals in units of kResidualUnit standard deviations, within the
+  // symmetric sigmoid's range (tails beyond are clipped rather than squashing the bulk).
+  residual = residual / cv::repeat(r.residual_scale_ * kResidualUnit, residual.rows, 1);
+  cv::min(residual, 0.95, residual);
+  cv::max(residual, -0.95, residual);
   r.mlp_->train(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, residual),
-                cv::ml::ANN_MLP::NO_INPUT_SCALE);
+                cv::ml::ANN_MLP::NO_INPUT_SCALE | cv::ml::ANN_MLP::NO_OUTPUT_SCALE);
   return r;
 }
 
 cv::Mat MlpRegressor::predict(const cv::Mat& inputs) const {
   CV_Assert(inputs.type() == CV_32F && inputs.cols == input_size());
-  const cv::Mat x = normalise(inputs, input_mean_, input_scale_);
+  const cv::Mat x = normalise_inputs(inputs, input_mean_, input_scale_);
   cv::Mat residual;
   mlp_->predict(x, residual);
   const cv::Mat y =
-      with_bias(x) * linear_ + residual.mul(cv::repeat(residual_scale_, residual.rows, 1));
+      with_bias(x) * linear_ +
+      residual.mul(cv::repeat(residual_scale_ * kResidualUnit, residual.rows, 1));
   return y.mul(cv::repeat(output_scale_, y.rows, 1)) + cv::repeat(output_mean_, y.rows, 1);
 }
 
@@ -94,6 +111,9 @@ void MlpRegressor::save(const std::string& path, const std::string& kind) const 
     fs << "input_mean" << input_mean_ << "input_scale" << input_scale_;
     fs << "output_mean" << output_mean_ << "output_scale" << output_scale_;
     fs << "linear" << linear_ << "residual_scale" << residual_scale_;
+    fs << "metadata" << "{";
+    for (const auto& [key, value] : metadata_) fs << key << value;
+    fs << "}";
     fs << "mlp" << "{";
     mlp_->write(fs);
     fs << "}";
@@ -121,6 +141,12 @@ MlpRegressor MlpRegressor::load(const std::string& path, const std::string& kind
     fs["output_scale"] >> r.output_scale_;
     fs["linear"] >> r.linear_;
     fs["residual_scale"] >> r.residual_scale_;
+    const cv::FileNode metadata = fs["metadata"];
+    if (metadata.isMap()) {
+      for (const cv::FileNode& item : metadata) {
+        if (item.isReal() || item.isInt()) r.metadata_[item.name()] = static_cast<double>(item);
+      }
+    }
     r.mlp_ = cv::ml::ANN_MLP::create();
     r.mlp_->read(fs["mlp"]);
   } catch (const cv::Exception& e) {

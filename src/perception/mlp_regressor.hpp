@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,13 +40,17 @@ class MlpRegressor {
   cv::Mat predict(const cv::Mat& inputs) const;
 
   int input_size() const { return input_mean_.cols; }
+  /// Named numbers stored with the model (calibration that belongs to it).
+  std::map<std::string, double>& metadata() { return metadata_; }
+  const std::map<std::string, double>& metadata() const { return metadata_; }
   int output_size() const { return output_mean_.cols; }
 
  private:
   cv::Ptr<cv::ml::ANN_MLP> mlp_;
   cv::Mat input_mean_, input_scale_, output_mean_, output_scale_;  // 1 x n, CV_32F
   cv::Mat linear_;  // (inputs + 1) x outputs, CV_32F, on standardised data (last row: bias)
-  cv::Mat residual_scale_;  // 1 x outputs, CV_32F: the MLP learns residual / residual_scale
+  cv::Mat residual_scale_;
+  std::map<std::string, double> metadata_;  // 1 x outputs, CV_32F: the MLP learns residual / residual_scale
 };
 
 }  // namespace c2f::perception

@@ -1,0 +1,262 @@
+#include "app/coarse_data.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "geometry/angles.hpp"
+#include "geometry/units.hpp"
+#include "perception/localisation.hpp"
+#include "sim/camera_renderer.hpp"
+#include "sim/sim_robot.hpp"
+
+namespace c2f::app {
+
+using geometry::kPi;
+
+TrueRectangle true_rectangle(const sim::ObjectSpec& spec, const geometry::Pose2& pose) {
+  TrueRectangle t;
+  t.pose = pose;
+  if (!spec.is_prism()) {
+    t.length_m = t.width_m = 2 * spec.radius_m;
+    t.pose.theta_rad = 0;
+    return t;
+  }
+  std::vector<cv::Point2f> points;
+  for (const Eigen::Vector2d& v : spec.footprint_m) {
+    points.emplace_back(static_cast<float>(v.x() * 1e4), static_cast<float>(v.y() * 1e4));  // 0.1 mm
+  }
+  const cv::RotatedRect r = cv::minAreaRect(points);
+  const bool width_longer = r.size.width >= r.size.height;
+  t.length_m = std::max(r.size.width, r.size.height) * 1e-4;
+  t.width_m = std::min(r.size.width, r.size.height) * 1e-4;
+  const double angle = geometry::deg_to_rad(r.angle) + (width_longer ? 0.0 : kPi / 2);
+  t.pose.theta_rad = geometry::wrap_to_period(pose.theta_rad + angle, kPi);
+  return t;
+}
+
+std::optional<double> rectangle_period_rad(const sim::ObjectSpec& spec) {
+  const geometry::SymmetryPeriod sym = spec.symmetry();
+  if (!sym) return std::nullopt;
+  // gcd in whole hundredths of a degree.
+  const long a = std::lround(geometry::rad_to_deg(*sym) * 100), b = 9000;
+  return geometry::deg_to_rad(static_cast<double>(std::gcd(a, b)) / 100);
+}
+
+geometry::SymmetryPeriod scoring_period_rad(const sim::ObjectSpec& spec) {
+  const geometry::SymmetryPeriod sym = spec.symmetry();
+  if (!sym) return std::nullopt;
+  return std::min(*sym, kPi);  // a rectangle's long side is defined modulo 180°
+}
+
+perception::BottleneckTransform bottleneck_transform(const sim::ObjectSpec& spec,
+                                                     const geometry::Pose2& pose,
+                                                     const geometry::Pose4& ee,
+                                                     const perception::CoarseRegion& region) {
+  const TrueRectangle rect = true_rectangle(spec, pose);
+  const double dx = pose.x_m - ee.x_m, dy = pose.y_m - ee.y_m;
+  const double c = std::cos(ee.r_rad), s = std::sin(ee.r_rad);
+  perception::BottleneckTransform t;
+  t.dx_m = c * dx + s * dy;
+  t.dy_m = -s * dx + c * dy;
+  t.dz_m = spec.height_m + region.g_clearance_m - ee.z_m;
+  const auto period = rectangle_period_rad(spec);
+  t.dtheta_rad = period ? geometry::wrap_to_period(rect.pose.theta_rad - ee.r_rad, *period) : 0.0;
+  return t;
+}
+
+namespace {
+
+sim::CellSnapshot cell_with(const sim::Scene& scene, const sim::ObjectSpec& spec,
+                            const geometry::Pose2& pose) {
+  sim::CellSnapshot cell;
+  cell.table = scene.table;
+  sim::ObjectState o;
+  o.name = spec.name;
+  o.spec = spec;
+  o.X_TableObject = Eigen::Isometry3d::Identity();
+  o.X_TableObject.translate(Eigen::Vector3d(pose.x_m, pose.y_m, 0));
+  o.X_TableObject.rotate(Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()));
+  cell.objects.push_back(o);
+  return cell;
+}
+
+geometry::Pose2 random_object_pose(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(0.24, 0.36), y(-0.10, 0.10), th(-kPi, kPi);
+  return {x(rng), y(rng), th(rng)};
+}
+
+struct ViewResult {
+  cv::Mat features;
+  std::optional<perception::Blob> blob;
+};
+
+/// Renderers with pixel noise of 1, 2, 3 and 4 grey levels and lighting variation up to 15 %,
+/// one picked at random per view.
+class RandomisedCamera {
+ public:
+  explicit RandomisedCamera(std::uint64_t seed) {
+    for (int i = 0; i < 4; ++i) renderers_.emplace_back(sim::CameraRenderOptions{1.0 + i, 0.15}, seed + i);
+  }
+  cv::Mat render(const sim::CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
+                 const Eigen::Isometry3d& X_TC, std::mt19937_64& rng) {
+    std::uniform_int_distribution<std::size_t> pick(0, renderers_.size() - 1);
+    return renderers_[pick(rng)].render(cell, K, X_TC);
+  }
+
+ private:
+  std::vector<sim::CameraRenderer> renderers_;
+};
+
+ViewResult render_view(RandomisedCamera& renderer, const sim::CellSnapshot& cell_in,
+                       const robot::CameraCalibration& camera, const geometry::Pose4& ee,
+                       std::mt19937_64& rng) {
+  sim::CellSnapshot cell = cell_in;
+  cell.flange = ee;
+  const Eigen::Isometry3d X_TC = perception::camera_pose(camera, ee);
+  const cv::Mat image = renderer.render(cell, camera.intrinsics, X_TC, rng);
+  ViewResult v;
+  const auto f = perception::coarse_features(image, camera.intrinsics, X_TC.translation().z());
+  if (!f) return v;
+  v.features = *f;
+  v.blob = perception::select_blob(perception::segment_objects(image));
+  return v;
+}
+
+robot::CameraCalibration scene_camera(const sim::Scene& scene) {
+  robot::CameraCalibration c;
+  c.intrinsics = geometry::PinholeIntrinsics::from_fov(scene.camera.width_px, scene.camera.height_px,
+                                                       scene.camera.fov_rad);
+  c.X_FlangeCamera = geometry::downward_camera_mount(scene.camera.p_FlangeCamera_m);
+  return c;
+}
+
+double outline_height_m(const sim::ObjectSpec& spec) {
+  return spec.shape == sim::ShapeKind::kSphere ? spec.radius_m : spec.height_m;
+}
+
+}  // namespace
+
+CoarseDataset collect_coarse(const sim::Scene& scene, const std::vector<sim::ObjectSpec>& objects,
+                             const CoarseCollectOptions& options, bool progress) {
+  CoarseDataset data;
+  std::mt19937_64 rng(options.seed);
+  RandomisedCamera renderer(options.seed);
+  const robot::CameraCalibration camera = scene_camera(scene);
+  const perception::CoarseRegion& region = options.region;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), yaw(-kPi / 4, kPi / 4);
+  for (const sim::ObjectSpec& spec : objects) {
+    const double g_height = spec.height_m + region.g_clearance_m;
+    for (int line = 0; line < options.lines_per_object; ++line) {
+      const geometry::Pose2 pose = random_object_pose(rng);
+      const sim::CellSnapshot cell = cell_with(scene, spec, pose);
+      const TrueRectangle rect = true_rectangle(spec, pose);
+      std::uniform_real_distribution<double> z(g_height, std::max(g_height + 0.02, region.d_max_height_m));
+      const geometry::Pose4 start{pose.x_m + region.d_half_width_m * unit(rng),
+                                  pose.y_m + region.d_half_width_m * unit(rng), z(rng),
+                                  rect.pose.theta_rad + yaw(rng)};
+      const geometry::Pose4 end{pose.x_m, pose.y_m, g_height, rect.pose.theta_rad};
+      for (double fraction : {0.0, 0.2, 0.4, 0.6, 0.8}) {
+        const geometry::Pose4 ee{start.x_m + fraction * (end.x_m - start.x_m),
+                                 start.y_m + fraction * (end.y_m - start.y_m),
+                                 start.z_m + fraction * (end.z_m - start.z_m),
+                                 start.r_rad + fraction * (end.r_rad - start.r_rad)};
+        const ViewResult v = render_view(renderer, cell, camera, ee, rng);
+        if (v.features.empty()) {
+          ++data.skipped;
+          continue;
+        }
+        data.d_features.push_back(v.features);
+        data.d_labels.push_back(perception::coarse_label(bottleneck_transform(spec, pose, ee, region)));
+      }
+    }
+    for (int i = 0; i < options.g_views_per_object; ++i) {
+      const geometry::Pose2 pose = random_object_pose(rng);
+      const sim::CellSnapshot cell = cell_with(scene, spec, pose);
+      const TrueRectangle rect = true_rectangle(spec, pose);
+      const double radius = region.g_half_width_m * std::sqrt(0.5 * (unit(rng) + 1));
+      const double bearing = kPi * unit(rng);
+      const geometry::Pose4 ee{pose.x_m + radius * std::cos(bearing), pose.y_m + radius * std::sin(bearing),
+                               g_height + 0.006 * unit(rng), rect.pose.theta_rad + yaw(rng)};
+      const ViewResult v = render_view(renderer, cell, camera, ee, rng);
+      if (v.features.empty()) {
+        ++data.skipped;
+        continue;
+      }
+      data.g_features.push_back(v.features);
+      data.g_labels.push_back(perception::coarse_label(bottleneck_transform(spec, pose, ee, region)));
+      if (spec.shape != sim::ShapeKind::kSphere && v.blob && !v.blob->touches_border) {
+        const cv::Size2f side = v.blob->rect.size;
+        const double distance =
+            perception::camera_pose(camera, ee).translation().z() - outline_height_m(spec);
+        const float row[5] = {std::max(side.width, side.height), std::min(side.width, side.height),
+                              static_cast<float>(rect.length_m), static_cast<float>(rect.width_m),
+                              static_cast<float>(distance)};
+        data.g_calibration.push_back(cv::Mat(1, 5, CV_32F, const_cast<float*>(row)).clone());
+      }
+    }
+    if (progress) {
+      fmt::print(stderr, "  {}: D {} views, G {} views so far\n", spec.name, data.d_features.rows,
+                 data.g_features.rows);
+    }
+  }
+  return data;
+}
+
+CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spec,
+                             const perception::CoarseModel& f, const perception::CoarseModel& g,
+                             const perception::CoarseReachParams& params, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const geometry::Pose2 pose = random_object_pose(rng);
+  sim::SimRobot robot(scene, {sim::PlacedObject{spec.name, spec, pose}}, seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), z(0.22, 0.30), yaw(-kPi, kPi);
+  CoarseTrial trial;
+  geometry::Pose4 start;
+  for (int attempt = 0;; ++attempt) {
+    start = {pose.x_m + 0.06 * unit(rng), pose.y_m + 0.06 * unit(rng), z(rng), yaw(rng)};
+    if (robot.reset_end_effector(start)) break;
+    if (attempt > 100) {
+      trial.reason = "no start pose inside the workspace";
+      return trial;
+    }
+  }
+  perception::CoarseReachPlanner planner(f, g, params);
+  const robot::CameraCalibration camera = robot.camera_calibration();
+  for (int i = 0; i < params.max_f_steps + params.max_g_steps + 4; ++i) {
+    const perception::CoarseStep step = planner.step(robot.camera_image(), camera, robot.end_effector_pose());
+    if (step.phase == perception::CoarsePhase::kFailed) {
+      trial.reason = step.reason;
+      return trial;
+    }
+    if (step.phase == perception::CoarsePhase::kDone) break;
+    const robot::CommandResult moved = robot.move_linear(step.target, 0.2);
+    if (!moved) {
+      trial.reason = fmt::format("{}: {}", perception::phase_name(step.phase), moved.reason);
+      return trial;
+    }
+    robot.wait_until_still(10.0);
+  }
+  if (!planner.result()) {
+    trial.reason = "did not converge";
+    return trial;
+  }
+  const perception::CoarseResult& r = *planner.result();
+  const geometry::Pose2 truth = robot.world().object_pose(0);
+  const TrueRectangle rect = true_rectangle(spec, truth);
+  trial.ok = true;
+  trial.x_err_mm = geometry::m_to_mm(std::abs(r.object.pose.x_m - truth.x_m));
+  trial.y_err_mm = geometry::m_to_mm(std::abs(r.object.pose.y_m - truth.y_m));
+  trial.size_err_mm = geometry::m_to_mm(std::abs(r.object.length_m - rect.length_m) +
+                                        std::abs(r.object.width_m - rect.width_m)) / 2;
+  if (const auto e = geometry::symmetric_angle_error(r.object.pose.theta_rad, rect.pose.theta_rad,
+                                                     scoring_period_rad(spec))) {
+    trial.theta_err_deg = std::abs(geometry::rad_to_deg(*e));
+  }
+  trial.f_steps = r.f_steps;
+  trial.g_steps = r.g_steps;
+  trial.bottleneck_err_mm = geometry::m_to_mm(std::hypot(r.bottleneck.x_m - truth.x_m, r.bottleneck.y_m - truth.y_m));
+  return trial;
+}
+
+}  // namespace c2f::app
