@@ -336,27 +336,36 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
       fail(scope, e, fmt::format("{} attribute '_autoremap': bad value '{}': {}", label, a, err.what()));
     }
   }
-  child_bb->enable_autoremap(autoremap);
+  // As BT.CPP XMLParser::recursivelyCreateSubtree: attributes remap ("{=}" = same name), the
+  // <TreeNodesModel> fills in unremapped ports (unless _autoremap), and literals are stored in
+  // the subtree's own scope as strings, never auto-remapped to the parent.
   const bool explicit_form = std::string_view(e->Name()) == "SubTree";
-  const auto remap = [&](const std::string& port, const std::string& text) {
-    std::string key;
-    if (is_blackboard_pointer(text, &key)) {
-      child_bb->add_remapping(port, key == "=" ? port : key);
-    } else {
-      child_bb->set_from_string(port, text);
-    }
-  };
+  std::map<std::string, std::string> remapping;
   for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
     const std::string name = a->Name();
     if ((explicit_form && name == "ID") || name == "name" || name == "_autoremap" || name == "_description") continue;
     if (is_condition_attribute(name)) continue;
-    remap(name, a->Value());
+    remapping.emplace(name, a->Value());
   }
-  if (const auto m = documents_.subtree_models().find(id); m != documents_.subtree_models().end()) {
+  if (const auto m = documents_.subtree_models().find(id); m != documents_.subtree_models().end() && !autoremap) {
     for (const auto& [port, info] : m->second.ports) {
-      if (e->Attribute(port.c_str()) == nullptr && info.default_value) remap(port, *info.default_value);
+      if (remapping.count(port) != 0) continue;
+      if (!info.default_value) {
+        fail(scope, e, fmt::format("{}: missing required port '{}' (declared without a default in <TreeNodesModel>)",
+                                   label, port));
+      }
+      remapping.emplace(port, *info.default_value);
     }
   }
+  for (const auto& [port, text] : remapping) {
+    std::string key;
+    if (is_blackboard_pointer(text, &key)) {
+      child_bb->add_remapping(port, key == "=" ? port : key);
+    } else {
+      child_bb->set_from_string(port, text);  // autoremap still off: stays local
+    }
+  }
+  child_bb->enable_autoremap(autoremap);
 
   NodeConfig config = base_config(e, scope, "SubTree", path);
   PortBinding autoremap_binding;

@@ -121,6 +121,15 @@ TEST(BlackboardScopes, AtKeyInPortsReachesRoot) {
   EXPECT_EQ(h.run().status, NodeStatus::kSuccess);
 }
 
+TEST(BlackboardScopes, LiteralSubTreePortStaysLocalEvenWithAutoremap) {
+  // BT.CPP disables auto-remapping while storing a SubTree literal.
+  Harness h(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+    <BehaviorTree ID="Main"><Sequence><Script code="k := 'outer'"/><SubTree ID="S" k="inner" _autoremap="true"/>
+      <ScriptCondition code="k == 'outer' &amp;&amp; seen == 'inner'"/></Sequence></BehaviorTree>
+    <BehaviorTree ID="S"><Script code="seen := k"/></BehaviorTree></root>)");
+  EXPECT_EQ(h.run().status, NodeStatus::kSuccess);
+}
+
 TEST(BlackboardScopes, SetOnRootBeforeFirstTick) {
   Harness h(tree_xml("<Repeat num_cycles=\"{n}\"><AlwaysSuccess/></Repeat>"));
   h.blackboard().set_from_string("n", "3");  // the port declared n as int: parsed now

@@ -124,6 +124,15 @@ TEST_F(LoaderTest, UnknownSubtree) {
   expect_error("s.xml", doc("<Sequence>\n<SubTree ID=\"Nope\"/>\n</Sequence>"), 4, "unknown subtree 'Nope'");
 }
 
+TEST_F(LoaderTest, SubTreeModelPortWithoutDefaultMustBeRemapped) {
+  expect_error("model.xml",
+               "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\">\n"
+               "<TreeNodesModel><SubTree ID=\"S\"><input_port name=\"goal\"/></SubTree></TreeNodesModel>\n"
+               "<BehaviorTree ID=\"T\">\n<SubTree ID=\"S\"/>\n</BehaviorTree>\n"
+               "<BehaviorTree ID=\"S\"><AlwaysSuccess/></BehaviorTree>\n</root>",
+               4, "SubTree 'S': missing required port 'goal'");
+}
+
 TEST_F(LoaderTest, RecursiveSubtree) {
   expect_error("rec.xml",
                "<root BTCPP_format=\"4\" main_tree_to_execute=\"A\">\n"
