@@ -13,8 +13,10 @@
 //
 // Types: an entry's type locks on its first typed write or declaration (a port connected to
 // it at load time). Later writes must have that type, or be a safe numeric conversion, or a
-// string that parses to it. An entry written with set_from_string stays unlocked holding a
-// string until its first typed read converts it (and locks it) or a typed write replaces it.
+// string that parses to it. Strings never lock an entry (a std::string port or write can share
+// a key with any type, converting on access); an entry written with set_from_string stays
+// unlocked, its text converted on every typed read, until a typed write or declaration locks it.
+// (BT.CPP rejects a std::string port on a key already typed otherwise; c2f accepts it.)
 #include <any>
 #include <map>
 #include <memory>
