@@ -24,7 +24,9 @@ class Tree {
 
   /// BT.CPP tickExactlyOnce: ticks the root once; when the root completes (SUCCESS/FAILURE)
   /// it is reset to IDLE (an observable transition) before returning. Returns the root's
-  /// status of that tick (RUNNING, SUCCESS, FAILURE or SKIPPED).
+  /// status of that tick (RUNNING, SUCCESS, FAILURE or SKIPPED). Exceptions thrown by nodes
+  /// (PortError, script::ScriptError, std::logic_error for a misconfigured Parallel, skill
+  /// errors) propagate; the caller should then halt() the tree.
   NodeStatus tick_once();
   /// Halts the root if it is RUNNING (which halts everything below), then resets it to IDLE.
   void halt();
