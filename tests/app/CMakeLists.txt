@@ -1,0 +1,13 @@
+# End-to-end tests of the c2f binary.
+add_executable(app_test cli_test_util.cpp validate_test.cpp run_test.cpp nodes_test.cpp)
+target_compile_definitions(app_test PRIVATE C2F_BINARY="$<TARGET_FILE:c2f>"
+                                            C2F_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(app_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(app_test c2f)
+gtest_discover_tests(app_test)
+
+# The executor loop, linked directly from its source (the c2f target is an executable).
+add_executable(executor_test executor_test.cpp ${PROJECT_SOURCE_DIR}/src/app/executor.cpp)
+target_include_directories(executor_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(executor_test PRIVATE c2f_bt GTest::gtest_main)
+gtest_discover_tests(executor_test)

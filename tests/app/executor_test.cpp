@@ -1,0 +1,79 @@
+// The executor loop: ticks, clock, between-ticks hook, tick budget, halting.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "app/executor.hpp"
+#include "bt/factory.hpp"
+
+namespace c2f::app {
+namespace {
+
+struct Fixture {
+  explicit Fixture(const std::string& body) : clock(std::make_shared<bt::ManualClock>()) {
+    factory.set_clock(clock);
+    tree = std::make_unique<bt::Tree>(factory.create_tree_from_text(
+        "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\"><BehaviorTree ID=\"Main\">" + body +
+            "</BehaviorTree></root>",
+        "executor_test.xml"));
+  }
+  bt::Factory factory;
+  std::shared_ptr<bt::ManualClock> clock;
+  std::unique_ptr<bt::Tree> tree;
+};
+
+TEST(Executor, TicksUntilDoneCallingTheHookBetweenTicks) {
+  Fixture f("<Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/>");
+  ExecutorOptions options;
+  options.tick_period_s = 0.05;
+  Executor executor(*f.tree, f.clock, options);
+  std::vector<double> hook_periods;
+  std::vector<double> hook_times;
+  executor.set_between_ticks([&](double period_s) {
+    hook_periods.push_back(period_s);
+    hook_times.push_back(f.clock->now_s());  // before the clock advances
+  });
+  const ExecutionResult r = executor.run();
+  EXPECT_EQ(r.status, bt::NodeStatus::kSuccess);
+  EXPECT_EQ(r.ticks, 3);
+  EXPECT_FALSE(r.hit_tick_limit);
+  EXPECT_NEAR(r.end_time_s, 0.10, 1e-12);
+  EXPECT_EQ(hook_periods, (std::vector<double>{0.05, 0.05}));
+  ASSERT_EQ(hook_times.size(), 2u);
+  EXPECT_NEAR(hook_times[0], 0.0, 1e-12);
+  EXPECT_NEAR(hook_times[1], 0.05, 1e-12);
+}
+
+TEST(Executor, TickBudgetHaltsARunningTree) {
+  Fixture f("<Scripted statuses=\"RUNNING\"/>");
+  ExecutorOptions options;
+  options.max_ticks = 4;
+  const ExecutionResult r = Executor(*f.tree, f.clock, options).run();
+  EXPECT_EQ(r.status, bt::NodeStatus::kRunning);
+  EXPECT_EQ(r.ticks, 4);
+  EXPECT_TRUE(r.hit_tick_limit);
+  EXPECT_EQ(f.tree->root_node().status(), bt::NodeStatus::kIdle);  // halted
+}
+
+TEST(Executor, ZeroTicksAndBadOptions) {
+  Fixture f("<AlwaysSuccess/>");
+  ExecutorOptions options;
+  options.max_ticks = 0;
+  const ExecutionResult r = Executor(*f.tree, f.clock, options).run();
+  EXPECT_EQ(r.ticks, 0);
+  EXPECT_EQ(r.status, bt::NodeStatus::kIdle);
+  options.tick_period_s = 0.0;
+  EXPECT_THROW(Executor(*f.tree, f.clock, options), std::invalid_argument);
+  EXPECT_THROW(Executor(*f.tree, nullptr, ExecutorOptions{}), std::invalid_argument);
+}
+
+TEST(Executor, NodeErrorsPropagateAfterHalting) {
+  Fixture f("<Sequence><Scripted statuses=\"RUNNING;SUCCESS\"/><Script code=\"y := missing\"/></Sequence>");
+  Executor executor(*f.tree, f.clock, ExecutorOptions{});
+  EXPECT_THROW(executor.run(), std::exception);
+  EXPECT_EQ(f.tree->root_node().status(), bt::NodeStatus::kIdle);
+}
+
+}  // namespace
+}  // namespace c2f::app

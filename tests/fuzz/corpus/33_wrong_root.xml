@@ -1,0 +1,1 @@
+<tree><BehaviorTree ID="Main"/></tree>
