@@ -11,6 +11,11 @@
 
 #include "db/database.hpp"
 #include "db/trial_logger.hpp"
+#ifdef C2F_DB_HAS_BT
+#include "bt/factory.hpp"
+#include "bt/tree.hpp"
+#include "db/bt_observer.hpp"
+#endif
 
 namespace {
 
@@ -92,5 +97,54 @@ void BM_InsertSamples(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * per_trial);
 }
 BENCHMARK(BM_InsertSamples)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+#ifdef C2F_DB_HAS_BT
+// The logger's share of a trial's time in the worst case: a tree of Scripted leaves (no robot,
+// no physics: ticking costs almost nothing), run to completion with and without the database
+// observer. The difference of the two times is the logging cost of a trial of
+// `transitions_per_trial` transitions; a simulated trial spends far more time in physics.
+constexpr const char* kTreeXml = R"(
+  <root BTCPP_format="4" main_tree_to_execute="Main">
+    <BehaviorTree ID="Main">
+      <Repeat num_cycles="100">
+        <Sequence>
+          <Scripted name="reach" statuses="RUNNING;RUNNING;SUCCESS"/>
+          <Scripted name="push" statuses="RUNNING;SUCCESS"/>
+          <AlwaysSuccess/>
+        </Sequence>
+      </Repeat>
+    </BehaviorTree>
+  </root>)";
+
+void BM_TreeTrial(benchmark::State& state) {
+  const bool with_db = state.range(0) != 0;
+  BenchDatabase file;
+  auto database = Database::open(file.path, OpenMode::kReadWrite);
+  TrialLogger logger(database, RunInfo{});
+  c2f::bt::Factory factory;
+  std::int64_t ticks = 0;
+  for (auto _ : state) {
+    c2f::bt::Tree tree = factory.create_tree_from_text(kTreeXml);
+    if (with_db) {
+      tree.add_observer(std::make_shared<BtTransitionLogger>(logger));
+      TrialInfo info;
+      info.method = "task";
+      info.object = "none";
+      logger.begin_trial(info);
+    }
+    c2f::bt::NodeStatus status = c2f::bt::NodeStatus::kRunning;
+    for (int tick = 0; tick < 100000 && status == c2f::bt::NodeStatus::kRunning; ++tick, ++ticks) {
+      status = tree.tick_once();
+    }
+    if (with_db) benchmark::DoNotOptimize(logger.end_trial(TrialResult{}));
+  }
+  state.counters["ticks_per_trial"] = static_cast<double>(ticks) / static_cast<double>(state.iterations());
+  if (with_db) {
+    state.counters["transitions_per_trial"] =
+        std::stod(database.query_text("SELECT count(*) FROM transitions")) / static_cast<double>(state.iterations());
+  }
+}
+BENCHMARK(BM_TreeTrial)->ArgName("with_db")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 
 }  // namespace
