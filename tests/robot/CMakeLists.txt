@@ -19,3 +19,11 @@ gtest_discover_tests(robot_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 # A fake controller as a process, for trying `c2f robot check` by hand and for the CLI test.
 add_executable(fake_mg400_server fake_mg400_server.cpp)
 target_link_libraries(fake_mg400_server PRIVATE c2f_fake_mg400 fmt::fmt)
+
+# End-to-end: `c2f run --backend mg400` against the fake controller process.
+if(TARGET c2f)
+  add_test(NAME robot_mg400_end_to_end
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_mg400_e2e.sh $<TARGET_FILE:c2f> $<TARGET_FILE:fake_mg400_server>
+            ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+  set_tests_properties(robot_mg400_end_to_end PROPERTIES TIMEOUT 60)
+endif()

@@ -53,6 +53,9 @@ TEST_P(Mg400FaultTest, FaultIsReportedQuicklyAndTheArmIsStopped) {
   std::printf("[ fault    ] %-18s %4lld ms  %s\n", c.name, static_cast<long long>(latency.count()), reason.c_str());
 
   EXPECT_TRUE(fake.wait_for_command("ResetRobot", t0, 1000ms)) << "the controller received no stop";
+  // The stop's reply may still be on its way when the fake has logged the command.
+  const auto stop_deadline = Clock::now() + 1s;
+  while (!robot.fault_stop_sent() && Clock::now() < stop_deadline) std::this_thread::sleep_for(1ms);
   EXPECT_TRUE(robot.fault_stop_sent());
   EXPECT_FALSE(robot.is_moving());
   // A faulted robot refuses further motion, naming the fault.

@@ -24,7 +24,7 @@ TEST(Mg400Safety, PathThroughTheDeadZoneIsRefused) {
 TEST(Mg400Safety, Speed) {
   const SafetyLimits limits;
   EXPECT_EQ(limits.check_speed(0.05), "");
-  EXPECT_EQ(limits.check_speed(0.2), "speed = 200.0 mm/s exceeds the limit (100.0 mm/s)");
+  EXPECT_EQ(limits.check_speed(0.2), "speed = 200.0 mm/s exceeds the limit (150.0 mm/s)");
   EXPECT_NE(limits.check_speed(0.0), "");
   EXPECT_NE(limits.check_speed(-1.0), "");
   SafetyLimits broken;

@@ -15,7 +15,7 @@ struct SafetyLimits {
   /// The MG400's reachable annulus about the base axis (horizontal distance).
   double radius_min_m = 0.17, radius_max_m = 0.44;
   /// Cruise speed limit of a linear move.
-  double max_linear_speed_m_s = 0.10;
+  double max_linear_speed_m_s = 0.15;
 
   /// Empty if `p` is inside; otherwise the reason naming the limit in mm / degrees
   /// ("x = 512 mm is outside the workspace (x <= 440 mm)").
