@@ -115,5 +115,22 @@ TEST_F(DbCli, BadDatabasesExitTwo) {
   EXPECT_EQ(run_db({"migrate", "--db", path_}).exit_code, 0);
 }
 
+TEST_F(DbCli, CorruptedDatabaseExitsTwo) {
+  // Overwrite everything after the first page (the header stays valid) with garbage.
+  std::string bytes = db::testing::read_bytes(path_);
+  ASSERT_GT(bytes.size(), 8192u);
+  for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 131) & 0xff);
+  { std::ofstream(path_, std::ios::binary | std::ios::trunc) << bytes; }
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"trials"}, std::vector<std::string>{"runs"},
+                                               std::vector<std::string>{"summary", "--table", "3"},
+                                               std::vector<std::string>{"show", "1"}}) {
+    std::vector<std::string> with_db = args;
+    with_db.insert(with_db.end(), {"--db", path_});
+    const Outcome outcome = run_db(with_db);
+    EXPECT_EQ(outcome.exit_code, kExitBadInput) << args[0] << ": " << outcome.out;
+    EXPECT_FALSE(outcome.err.empty()) << args[0];
+  }
+}
+
 }  // namespace
 }  // namespace c2f::app
