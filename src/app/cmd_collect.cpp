@@ -37,7 +37,7 @@ int collect_coarse_command(const CollectOptions& o) {
   fmt::print(stderr, "collecting coarse data: {} objects, {} lines through D and {} views on G each\n",
              objects.size(), options.lines_per_object, options.g_views_per_object);
   const CoarseDataset data = collect_coarse(scene, objects, options, true);
-  const std::string out = o.out.empty() ? "data/coarse.yml.gz" : o.out;
+  const std::string out = o.out.empty() ? "models/datasets/coarse.yml.gz" : o.out;
   ensure_parent(out);
   cv::FileStorage fs(out, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw UsageError(fmt::format("{}: cannot write", out));
@@ -63,7 +63,7 @@ int collect_tactile_command(const CollectOptions& o) {
     labels.push_back(cv::Mat(cv::Matx12f(static_cast<float>(s.depth_mm), static_cast<float>(s.angle_deg))));
     kinds.push_back(static_cast<float>(s.kind));
   }
-  const std::string out = o.out.empty() ? "data/tactile.yml.gz" : o.out;
+  const std::string out = o.out.empty() ? "models/datasets/tactile.yml.gz" : o.out;
   ensure_parent(out);
   cv::FileStorage fs(out, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw UsageError(fmt::format("{}: cannot write", out));
@@ -92,7 +92,7 @@ void add_collect_command(CLI::App& app, CommandContext& context) {
   add_common(coarse, *options);
   coarse->add_option("--n", options->n, "Straight lines through region D per object (5 views each; default 300)");
   coarse->add_option("--g-views", options->g_views, "Views on plane G per object")->capture_default_str();
-  coarse->add_option("--out", options->out, "Output file (default data/coarse.yml.gz)");
+  coarse->add_option("--out", options->out, "Output file (default models/datasets/coarse.yml.gz)");
   coarse->callback([options, &context] {
     run_reporting_errors(context, [&] { return collect_coarse_command(*options); });
   });
@@ -100,7 +100,7 @@ void add_collect_command(CLI::App& app, CommandContext& context) {
   CLI::App* tactile = cmd->add_subcommand("tactile", "Random tactile contacts (faces, edges, curved surfaces), depth 0-5 mm, angle +-45 deg");
   add_common(tactile, *options);
   tactile->add_option("--n", options->n, "Number of contacts (default 6000)");
-  tactile->add_option("--out", options->out, "Output file (default data/tactile.yml.gz)");
+  tactile->add_option("--out", options->out, "Output file (default models/datasets/tactile.yml.gz)");
   tactile->callback([options, &context] {
     run_reporting_errors(context, [&] { return collect_tactile_command(*options); });
   });

@@ -42,7 +42,7 @@ struct Stats {
     for (double v : values) s += (v - m) * (v - m);
     return std::sqrt(s / (values.size() - 1));
   }
-  nlohmann::json json() const { return nlohmann::json::array({mean(), stddev()}); }
+  nlohmann::ordered_json json() const { return nlohmann::ordered_json::array({mean(), stddev()}); }
 };
 
 int eval_coarse_command(const EvalOptions& o) {
@@ -59,8 +59,8 @@ int eval_coarse_command(const EvalOptions& o) {
   if (const auto it = meta.find("pixel_growth_px"); it != meta.end()) params.pixel_growth_px = it->second;
   const int n = o.n > 0 ? o.n : 10;
 
-  nlohmann::json out;
-  out["objects"] = nlohmann::json::object();
+  nlohmann::ordered_json out;
+  out["objects"] = nlohmann::ordered_json::object();
   Stats all_position, all_orientation;
   int failures = 0;
   std::uint64_t seed = o.seed;
@@ -84,10 +84,10 @@ int eval_coarse_command(const EvalOptions& o) {
         all_orientation.values.push_back(*t.theta_err_deg);
       }
     }
-    nlohmann::json entry;
+    nlohmann::ordered_json entry;
     entry["x_mm"] = x.json();
     entry["y_mm"] = y.json();
-    entry["theta_deg"] = spec.symmetry() ? theta.json() : nlohmann::json(nullptr);
+    entry["theta_deg"] = spec.symmetry() ? theta.json() : nlohmann::ordered_json(nullptr);
     entry["size_mm"] = size.json();
     out["objects"][spec.name] = entry;
     if (!o.json) {
@@ -99,7 +99,7 @@ int eval_coarse_command(const EvalOptions& o) {
     }
   }
   out["mean_position_error_mm"] = all_position.mean();
-  out["mean_orientation_error_deg"] = all_orientation.values.empty() ? nlohmann::json(nullptr) : nlohmann::json(all_orientation.mean());
+  out["mean_orientation_error_deg"] = all_orientation.values.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(all_orientation.mean());
   if (o.json) {
     fmt::print("{}\n", out.dump());
   } else {
@@ -131,7 +131,7 @@ int eval_tactile_command(const EvalOptions& o) {
     by_kind[contact_kind_name(s.kind)].second.values.push_back(ae);
   }
   if (o.json) {
-    fmt::print("{}\n", nlohmann::json{{"depth_mae_mm", depth.mean()}, {"angle_mae_deg", angle.mean()}}.dump());
+    fmt::print("{}\n", nlohmann::ordered_json{{"depth_mae_mm", depth.mean()}, {"angle_mae_deg", angle.mean()}}.dump());
   } else {
     fmt::print("{} estimator on {} fresh contacts (seed {}): depth MAE {:.3f} mm, angle MAE {:.3f} deg, {} missed\n",
                estimator->name(), samples.size(), o.seed, depth.mean(), angle.mean(), missed);

@@ -90,7 +90,7 @@ double calibrate_pixel_growth(const cv::Mat& calibration, double fx_px) {
 }
 
 int train_coarse_command(const TrainOptions& o, double fx_px) {
-  const std::string path = o.data.empty() ? "data/coarse.yml.gz" : o.data;
+  const std::string path = o.data.empty() ? "models/datasets/coarse.yml.gz" : o.data;
   cv::FileStorage fs = open_dataset(path, "coarse");
   const cv::Mat dx = read_matrix(fs, path, "d_features", perception::kCoarseFeatureCount);
   const cv::Mat dy = read_matrix(fs, path, "d_labels", perception::kCoarseOutputCount);
@@ -113,7 +113,7 @@ int train_coarse_command(const TrainOptions& o, double fx_px) {
 }
 
 int train_tactile_command(const TrainOptions& o) {
-  const std::string path = o.data.empty() ? "data/tactile.yml.gz" : o.data;
+  const std::string path = o.data.empty() ? "models/datasets/tactile.yml.gz" : o.data;
   cv::FileStorage fs = open_dataset(path, "tactile");
   const cv::Mat x = read_matrix(fs, path, "features", perception::kTactileFeatureCount);
   const cv::Mat y = read_matrix(fs, path, "labels", 2);
@@ -152,7 +152,7 @@ void add_train_command(CLI::App& app, CommandContext& context) {
     const bool coarse = std::string(which) == "coarse";
     CLI::App* sub = cmd->add_subcommand(which, coarse ? "Models f (region D) and g (plane G) -> models/coarse_f.yml, models/coarse_g.yml"
                                                       : "Tactile contact pose -> models/tactile_posenet.yml");
-    sub->add_option("--data", o->data, coarse ? "Dataset (default data/coarse.yml.gz)" : "Dataset (default data/tactile.yml.gz)");
+    sub->add_option("--data", o->data, coarse ? "Dataset (default models/datasets/coarse.yml.gz)" : "Dataset (default models/datasets/tactile.yml.gz)");
     sub->add_option("--out-dir", o->out_dir, "Where to write the model files")->capture_default_str();
     sub->add_option("--seed", o->seed, "Seed of the split and the weight initialisation")->capture_default_str();
     sub->add_option("--iterations", o->iterations, coarse ? "Training iterations (RPROP, default 300)" : "Training iterations (RPROP, default 1000)")->check(CLI::Range(1, 100000));

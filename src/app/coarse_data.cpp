@@ -32,7 +32,10 @@ TrueRectangle true_rectangle(const sim::ObjectSpec& spec, const geometry::Pose2&
   t.length_m = std::max(r.size.width, r.size.height) * 1e-4;
   t.width_m = std::min(r.size.width, r.size.height) * 1e-4;
   const double angle = geometry::deg_to_rad(r.angle) + (width_longer ? 0.0 : kPi / 2);
-  t.pose.theta_rad = geometry::wrap_to_period(pose.theta_rad + angle, kPi);
+  // The body origin is the footprint's centroid; the rectangle's centre in the table frame:
+  const Eigen::Vector2d centre_O{r.center.x * 1e-4, r.center.y * 1e-4};
+  const Eigen::Vector2d centre_from_centroid = Eigen::Rotation2Dd(pose.theta_rad) * centre_O;
+  t.pose.theta_rad = perception::rectangle_direction_rad(pose.theta_rad + angle, centre_from_centroid);
   return t;
 }
 
@@ -229,7 +232,11 @@ CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spe
       trial.reason = step.reason;
       return trial;
     }
-    if (step.phase == perception::CoarsePhase::kDone) break;
+    if (step.phase == perception::CoarsePhase::kDone) {
+      // The last inch: onto the bottleneck as the camera measured it.
+      if (robot.move_linear(step.target, 0.2)) robot.wait_until_still(10.0);
+      break;
+    }
     const robot::CommandResult moved = robot.move_linear(step.target, 0.2);
     if (!moved) {
       trial.reason = fmt::format("{}: {}", perception::phase_name(step.phase), moved.reason);
@@ -255,7 +262,8 @@ CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spe
   }
   trial.f_steps = r.f_steps;
   trial.g_steps = r.g_steps;
-  trial.bottleneck_err_mm = geometry::m_to_mm(std::hypot(r.bottleneck.x_m - truth.x_m, r.bottleneck.y_m - truth.y_m));
+  const geometry::Pose4 ee = robot.end_effector_pose();
+  trial.bottleneck_err_mm = geometry::m_to_mm(std::hypot(ee.x_m - truth.x_m, ee.y_m - truth.y_m));
   return trial;
 }
 

@@ -79,14 +79,17 @@ CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCal
     r.object = locate_object(*bottleneck_blob_, camera, bottleneck_, std::max(0.0, *h),
                              params_.pixel_growth_px);
     r.outline_height_m = std::max(0.0, *h);
-    r.bottleneck = bottleneck_;
+    // The bottleneck as measured: above the centre, at plane G, aligned with the rectangle.
+    r.bottleneck = {r.object.pose.x_m, r.object.pose.y_m, bottleneck_.z_m,
+                    bottleneck_.r_rad + geometry::wrap_to_period(r.object.pose.theta_rad - bottleneck_.r_rad,
+                                                                 geometry::kPi / 2)};
     r.f_steps = f_steps_;
     r.g_steps = g_steps_;
     result_ = r;
     phase_ = CoarsePhase::kDone;
     CoarseStep s;
     s.phase = phase_;
-    s.target = bottleneck_;
+    s.target = r.bottleneck;
     s.reason = fmt::format("converged after {} f and {} g steps", f_steps_, g_steps_);
     return s;
   }

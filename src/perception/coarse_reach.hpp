@@ -51,7 +51,8 @@ struct CoarseReachParams {
 enum class CoarsePhase { kCoarse, kFine, kProbe, kDone, kFailed };
 const char* phase_name(CoarsePhase phase);
 
-/// What to do next: move to `target` then call step() again, unless done or failed.
+/// What to do next: move to `target` then call step() again, unless failed; when done, `target`
+/// is the measured bottleneck (move there to finish).
 struct CoarseStep {
   CoarsePhase phase = CoarsePhase::kCoarse;
   geometry::Pose4 target;
@@ -64,7 +65,8 @@ struct CoarseResult {
   ObjectObservation object;
   /// Height of the object's outline above the table (its top for a prism), metres.
   double outline_height_m = 0;
-  /// The end-effector pose at the bottleneck.
+  /// The bottleneck as the camera measured it (above the object's centre at the height where g
+  /// converged, aligned with its rectangle): the final step's target.
   geometry::Pose4 bottleneck;
   int f_steps = 0;
   int g_steps = 0;

@@ -52,6 +52,7 @@ ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration
   }
   const Eigen::Vector2d centre = centroid_T->head<2>();
   // cv::RotatedRect::points lists the corners in order around the rectangle.
+  const Eigen::Vector2d rect_centre_T = (corners_T[0] + corners_T[1] + corners_T[2] + corners_T[3]) / 4;
   const Eigen::Vector2d side_a = corners_T[1] - corners_T[0];
   const Eigen::Vector2d side_b = corners_T[2] - corners_T[1];
   const bool a_longer = side_a.norm() >= side_b.norm();
@@ -61,8 +62,17 @@ ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration
   obs.length_m = long_side.norm();
   obs.width_m = (a_longer ? side_b : side_a).norm();
   obs.pose = {centre.x(), centre.y(),
-              geometry::wrap_to_period(std::atan2(long_side.y(), long_side.x()), geometry::kPi)};
+              rectangle_direction_rad(std::atan2(long_side.y(), long_side.x()),
+                                      rect_centre_T - centre)};
   return obs;
+}
+
+double rectangle_direction_rad(double long_side_rad, const Eigen::Vector2d& rect_centre_from_centroid) {
+  const double theta = geometry::wrap_to_period(long_side_rad, geometry::kPi);
+  const Eigen::Vector2d short_axis{-std::sin(theta), std::cos(theta)};
+  const double offset = short_axis.dot(-rect_centre_from_centroid);  // centroid from rect centre
+  if (offset < -kCentroidOffsetForDirection_m) return geometry::wrap_angle(theta + geometry::kPi);
+  return theta;
 }
 
 std::optional<double> estimate_top_height_m(const std::vector<ApparentSize>& views) {

@@ -17,8 +17,8 @@
 namespace c2f::perception {
 
 /// The object seen from above: its centre (the region's centroid), the orientation of its
-/// bounding rectangle's long side in (-pi/2, pi/2], and the rectangle's size (length >= width),
-/// metres.
+/// bounding rectangle's long side (rectangle_direction_rad), and the rectangle's size
+/// (length >= width), metres.
 struct ObjectObservation {
   geometry::Pose2 pose;
   double length_m = 0;
@@ -43,6 +43,18 @@ std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& ca
 ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration& camera,
                                 const geometry::Pose4& X_TableFlange, double top_height_m,
                                 double pixel_growth_px = 1.0);
+
+/// Beyond this offset (m) of the centroid from the rectangle's centre across the long side, the
+/// orientation gets a direction (see rectangle_direction_rad).
+constexpr double kCentroidOffsetForDirection_m = 0.0005;
+
+/// The orientation of a bounding rectangle: its long side's direction in (-pi/2, pi/2], turned by
+/// pi when the region's centroid lies on the rectangle's right of it (across the long side, by
+/// more than kCentroidOffsetForDirection_m), so the +90° side is the centroid's. A regular
+/// pentagon's rectangle alone fixes its orientation only modulo 36°; with the centroid's side it
+/// is fixed modulo the pentagon's 72°. `rect_centre_from_centroid`: rectangle centre minus
+/// centroid. Symmetric shapes (centroid at the centre) keep (-pi/2, pi/2].
+double rectangle_direction_rad(double long_side_rad, const Eigen::Vector2d& rect_centre_from_centroid);
 
 /// One view during a descent: the camera's height above the table and the blob's apparent
 /// size (any linear measure, e.g. sqrt(area_px)).
