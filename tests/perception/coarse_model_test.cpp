@@ -7,6 +7,7 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
+#include "perception/coarse_reach.hpp"
 #include "perception/model_error.hpp"
 #include "synthetic.hpp"
 
@@ -62,4 +63,26 @@ TEST(CoarseModel, MissingOrCorruptModelNamesTheFile) {
     EXPECT_NE(std::string(e.what()).find(corrupt), std::string::npos) << e.what();
   }
   std::filesystem::remove(corrupt);
+}
+
+TEST(CoarseReach, OutlineHeightFromTwoViews) {
+  // An outline 50 mm across at 40 mm height, f = 200 px: 10000 / (z - h) px.
+  const double s1 = 200 * 0.05 / (0.13 - 0.04), s2 = 200 * 0.05 / (0.18 - 0.04);
+  EXPECT_NEAR(*outline_height_from_two_views(0.13, s1, 0.18, s2), 0.04, 1e-12);
+  EXPECT_FALSE(outline_height_from_two_views(0.13, s2, 0.18, s1).has_value());  // grew with height
+  EXPECT_FALSE(outline_height_from_two_views(0.18, s1, 0.13, s2).has_value());
+}
+
+TEST(CoarseReach, FailsWithAReasonWhenNothingIsInView) {
+  cv::Mat x(8, kCoarseFeatureCount, CV_32F), y(8, kCoarseOutputCount, CV_32F);
+  cv::randu(x, 0, 1);
+  cv::randu(y, -1, 1);
+  const CoarseModel model(MlpRegressor::train(x, y, {.hidden_layers = {2}, .max_iterations = 1}));
+  CoarseReachPlanner planner(model, model, {});
+  const auto camera = synth::test_camera();
+  const cv::Mat blank(256, 256, CV_8UC3, cv::Scalar(200, 200, 200));
+  const CoarseStep step = planner.step(blank, camera, {0.3, 0, 0.25, 0});
+  EXPECT_EQ(step.phase, CoarsePhase::kFailed);
+  EXPECT_NE(step.reason.find("no object in view"), std::string::npos);
+  EXPECT_EQ(planner.phase(), CoarsePhase::kFailed);
 }

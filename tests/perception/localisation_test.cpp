@@ -85,3 +85,34 @@ TEST(Localisation, OrientationModuloSymmetry) {
   EXPECT_NEAR(*orientation_modulo_symmetry(deg_to_rad(40), kPi / 4), deg_to_rad(-5), 1e-12);
   EXPECT_FALSE(orientation_modulo_symmetry(1.0, std::nullopt).has_value());
 }
+
+TEST(Localisation, RectangleDirectionFollowsTheCentroid) {
+  // Centroid at the rectangle's centre: the long side's direction, modulo 180°.
+  EXPECT_NEAR(rectangle_direction_rad(deg_to_rad(100), {0, 0}), deg_to_rad(-80), 1e-12);
+  // Rectangle centre on the -90° side of the centroid for an axis along +x: the centroid is on
+  // the +90° side, no flip; the other way round, a half turn.
+  EXPECT_NEAR(rectangle_direction_rad(0.0, {0, -0.003}), 0.0, 1e-12);
+  EXPECT_NEAR(rectangle_direction_rad(0.0, {0, 0.003}), kPi, 1e-12);
+  EXPECT_NEAR(rectangle_direction_rad(0.0, {0, 0.0002}), 0.0, 1e-12);  // below the threshold
+}
+
+TEST(Localisation, PentagonOrientationModuloItsSymmetry) {
+  // A regular pentagon's rectangle repeats every 36°; with the centroid's side, every 72°.
+  const auto camera = synth::test_camera();
+  std::vector<Eigen::Vector2d> pentagon;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2 * kPi * k / 5;
+    pentagon.emplace_back(0.032 * std::cos(a), 0.032 * std::sin(a));
+  }
+  std::vector<double> estimates;
+  for (double yaw_deg : {0.0, 36.0}) {
+    const Pose4 ee{0.3, 0.0, 0.14, 0.0};
+    const Pose2 object{0.3, 0.0, deg_to_rad(yaw_deg + 5)};
+    const auto blob = select_blob(segment_objects(synth::render_polygon_top(camera, ee, object, pentagon, 0.048)));
+    ASSERT_TRUE(blob);
+    estimates.push_back(locate_object(*blob, camera, ee, 0.048).pose.theta_rad);
+  }
+  // The two poses differ by 36°: half the pentagon's period, so they must not look the same.
+  const double difference = *c2f::geometry::symmetric_angle_error(estimates[1], estimates[0], 2 * kPi / 5);
+  EXPECT_NEAR(std::abs(difference), deg_to_rad(36), deg_to_rad(1.0));
+}

@@ -20,15 +20,22 @@ robot::CameraCalibration test_camera() {
 cv::Mat render_box_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee,
                        const geometry::Pose2& object, double length_m, double width_m,
                        double top_height_m, int table_grey, int object_grey) {
+  const double hx = length_m / 2, hy = width_m / 2;
+  return render_polygon_top(camera, ee, object, {{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}},
+                            top_height_m, table_grey, object_grey);
+}
+
+cv::Mat render_polygon_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee,
+                           const geometry::Pose2& object, const std::vector<Eigen::Vector2d>& vertices_O_m,
+                           double top_height_m, int table_grey, int object_grey) {
   // Antialiased: filled at 8x resolution and averaged down, as an ideal camera integrates light.
   constexpr int kSuper = 8;
   cv::Mat big(camera.intrinsics.height_px * kSuper, camera.intrinsics.width_px * kSuper, CV_8UC3,
               cv::Scalar(table_grey, table_grey, table_grey));
   const Eigen::Isometry3d X_CameraTable = camera_pose(camera, ee).inverse();
   std::vector<cv::Point> corners;
-  const double hx = length_m / 2, hy = width_m / 2;
-  for (const auto& [sx, sy] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
-    const Eigen::Vector2d p = geometry::transform(object, {sx * hx, sy * hy});
+  for (const Eigen::Vector2d& v : vertices_O_m) {
+    const Eigen::Vector2d p = geometry::transform(object, v);
     const auto uv = geometry::project(camera.intrinsics,
                                       X_CameraTable * Eigen::Vector3d{p.x(), p.y(), top_height_m});
     // Pixel (i, j) covers [i - 0.5, i + 0.5); sub-pixel (k) of the big image has its centre at

@@ -1,7 +1,9 @@
 #pragma once
 // Test images drawn from first principles: a box's top face seen by the downward camera, and a
 // flat face pressed into the tactile dome (robot/robot.hpp convention).
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "geometry/pose.hpp"
 #include "robot/robot.hpp"
@@ -15,6 +17,11 @@ robot::CameraCalibration test_camera();
 cv::Mat render_box_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee,
                        const geometry::Pose2& object, double length_m, double width_m,
                        double top_height_m, int table_grey = 200, int object_grey = 60);
+
+/// The same for a convex polygon footprint (`vertices_O_m` in the object frame).
+cv::Mat render_polygon_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee,
+                           const geometry::Pose2& object, const std::vector<Eigen::Vector2d>& vertices_O_m,
+                           double top_height_m, int table_grey = 200, int object_grey = 60);
 
 /// A flat face whose inward normal is at `angle_rad` from x_S, indenting the dome by `depth_m`
 /// along x_S at its deepest point.
