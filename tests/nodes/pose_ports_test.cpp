@@ -1,0 +1,34 @@
+#include <gtest/gtest.h>
+
+#include "bt/string_converter.hpp"
+#include "geometry/units.hpp"
+#include "nodes/pose_ports.hpp"
+
+namespace c2f::nodes {
+namespace {
+
+using bt::StringConverter;
+
+TEST(PosePorts, Pose2ParsesMillimetresAndDegrees) {
+  const geometry::Pose2 p = StringConverter<geometry::Pose2>::parse("380; -65 ;90");
+  EXPECT_DOUBLE_EQ(p.x_m, 0.38);
+  EXPECT_DOUBLE_EQ(p.y_m, -0.065);
+  EXPECT_NEAR(p.theta_rad, geometry::kPi / 2, 1e-12);
+  EXPECT_EQ(StringConverter<geometry::Pose2>::to_string(p), "380;-65;90");
+}
+
+TEST(PosePorts, Pose4RoundTrips) {
+  const geometry::Pose4 p = StringConverter<geometry::Pose4>::parse("300;0;250;-45");
+  EXPECT_DOUBLE_EQ(p.z_m, 0.25);
+  EXPECT_EQ(StringConverter<geometry::Pose4>::to_string(p), "300;0;250;-45");
+}
+
+TEST(PosePorts, BadTextIsAConversionError) {
+  EXPECT_THROW(StringConverter<geometry::Pose2>::parse("1;2"), bt::ConversionError);
+  EXPECT_THROW(StringConverter<geometry::Pose2>::parse("1;x;2"), bt::ConversionError);
+  EXPECT_THROW(StringConverter<geometry::Pose4>::parse("1;2;3"), bt::ConversionError);
+  EXPECT_THROW(StringConverter<ObjectSize>::parse("50;-1;50"), bt::ConversionError);
+}
+
+}  // namespace
+}  // namespace c2f::nodes

@@ -1,0 +1,42 @@
+#include "skill_harness.hpp"
+
+namespace c2f::nodes::testing {
+
+std::string source_path(const std::string& relative) { return std::string(C2F_SOURCE_DIR) + "/" + relative; }
+
+SkillHarness::SkillHarness(const std::string& scene_relative, const geometry::Pose2& object_pose, std::uint64_t seed) {
+  sim::Scene scene = sim::load_scene(source_path(scene_relative));
+  std::vector<sim::PlacedObject> objects = sim::sample_objects(scene, seed);
+  objects.resize(1);
+  objects[0].pose = object_pose;
+  robot_ = std::make_unique<sim::SimRobot>(scene, objects, seed);
+  context_ = std::make_shared<SkillContext>();
+  context_->robot = robot_.get();
+  context_->models_dir = source_path("models");
+  clock_ = std::make_shared<bt::ManualClock>(0.0);
+  factory_ = std::make_unique<bt::Factory>();
+  factory_->set_clock(clock_);
+  register_skills(*factory_, context_);
+}
+
+void SkillHarness::load(const std::string& body) {
+  const std::string xml = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\">" + body +
+                          "</BehaviorTree></root>";
+  tree_ = std::make_unique<bt::Tree>(factory_->create_tree_from_text(xml, "<test>"));
+}
+
+bt::NodeStatus SkillHarness::tick() {
+  const bt::NodeStatus s = tree_->tick_once();
+  ++ticks_;
+  robot_->advance(0.02);
+  clock_->advance(0.02);
+  return s;
+}
+
+bt::NodeStatus SkillHarness::run(int max_ticks) {
+  bt::NodeStatus s = bt::NodeStatus::kRunning;
+  for (int i = 0; i < max_ticks && s == bt::NodeStatus::kRunning; ++i) s = tick();
+  return s;
+}
+
+}  // namespace c2f::nodes::testing

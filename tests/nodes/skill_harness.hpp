@@ -1,0 +1,49 @@
+#pragma once
+// A tree of skills against a simulated cell, ticked at 50 Hz with the world stepped between
+// ticks: what the skill tests drive. Ground truth is read here, never by the skills.
+#include <memory>
+#include <string>
+
+#include "bt/factory.hpp"
+#include "nodes/pose_ports.hpp"
+#include "nodes/register_skills.hpp"
+#include "sim/sim_robot.hpp"
+
+namespace c2f::nodes::testing {
+
+/// The scene file under the source tree (e.g. "sim/scenes/push_single.xml").
+std::string source_path(const std::string& relative);
+
+class SkillHarness {
+ public:
+  /// `object_pose`: where to put the scene's first object (ground truth).
+  SkillHarness(const std::string& scene_relative, const geometry::Pose2& object_pose, std::uint64_t seed = 1);
+
+  /// Loads `body` (the XML inside <BehaviorTree ID="T">) with the skills registered.
+  void load(const std::string& body);
+  /// Ticks until the root stops RUNNING or `max_ticks`; returns the last status.
+  bt::NodeStatus run(int max_ticks = 30000);
+  /// One tick then one period of simulation.
+  bt::NodeStatus tick();
+
+  sim::SimRobot& robot() { return *robot_; }
+  bt::Tree& tree() { return *tree_; }
+  SkillContext& context() { return *context_; }
+  geometry::Pose2 object_pose() const { return robot_->world().object_pose(0); }
+  void set(const std::string& key, const std::string& value) { tree_->root_blackboard()->set_from_string(key, value); }
+  template <class T>
+  T get(const std::string& key) {
+    return *tree_->root_blackboard()->get<T>(key);
+  }
+  int ticks() const { return ticks_; }
+
+ private:
+  std::unique_ptr<sim::SimRobot> robot_;
+  std::shared_ptr<SkillContext> context_;
+  std::shared_ptr<bt::ManualClock> clock_;
+  std::unique_ptr<bt::Factory> factory_;
+  std::unique_ptr<bt::Tree> tree_;
+  int ticks_ = 0;
+};
+
+}  // namespace c2f::nodes::testing

@@ -1,0 +1,140 @@
+// Skill-level tests in simulation (issue 5): each skill against the ODE cell, checked with the
+// ground truth the skills never see.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/units.hpp"
+#include "skill_harness.hpp"
+
+namespace c2f::nodes::testing {
+namespace {
+
+using bt::NodeStatus;
+using geometry::deg_to_rad;
+using geometry::mm_to_m;
+
+constexpr const char* kScene = "sim/scenes/push_single.xml";
+
+double distance_mm(const geometry::Pose2& a, const Eigen::Vector2d& b) { return 1e3 * (a.position() - b).norm(); }
+
+class CoarseReachFrom : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CoarseReachFrom, EndsAboveTheObjectWithinTolerance) {
+  SkillHarness h(kScene, {0.27, 0.05, deg_to_rad(10)});
+  h.load(std::string("<CoarseReach look_from=\"") + GetParam() + "\"/>");
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  const auto pose = h.get<geometry::Pose2>("object_pose");
+  EXPECT_LT(distance_mm(h.object_pose(), pose.position()), 3.0);
+  // The camera (on the flange) ends straight above the object.
+  const geometry::Pose4 ee = h.robot().end_effector_pose();
+  EXPECT_LT(distance_mm(h.object_pose(), {ee.x_m, ee.y_m}), 3.0);
+  const auto size = h.get<ObjectSize>("object_size");
+  EXPECT_NEAR(size.width_m, 0.05, 0.004);
+  EXPECT_NEAR(size.height_m, 0.05, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(StartPoses, CoarseReachFrom,
+                         ::testing::Values("300;0;250;0", "260;60;250;0", "240;20;230;30"));
+
+struct Quadrant {
+  const char* target;
+  double expected_heading_deg;  // the sensor pushes along this direction
+};
+
+class InitialPushPoseFor : public ::testing::TestWithParam<Quadrant> {};
+
+TEST_P(InitialPushPoseFor, PicksThePapersFaceAndTouchesWithoutMovingTheObject) {
+  const geometry::Pose2 start{0.30, 0.0, 0.0};
+  SkillHarness h(kScene, start);
+  h.set("object_pose", "300;0;0");
+  h.set("object_size", "50;50;50");
+  h.load(std::string("<InitialPushPose target=\"") + GetParam().target + "\"/>");
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  const geometry::Pose4 push = h.get<geometry::Pose4>("push_pose");
+  EXPECT_NEAR(geometry::rad_to_deg(geometry::wrap_angle(push.r_rad - deg_to_rad(GetParam().expected_heading_deg))), 0.0,
+              1.0);
+  EXPECT_LT(distance_mm(h.object_pose(), start.position()), 1.0);
+  EXPECT_GT(cv::countNonZero(h.robot().tactile_image() > 8), 0) << "ends in contact";
+}
+
+// Targets in each quadrant around the object at (300, 0): push along the axis with the larger
+// distance, toward the target.
+INSTANTIATE_TEST_SUITE_P(Quadrants, InitialPushPoseFor,
+                         ::testing::Values(Quadrant{"380;30;0", 0}, Quadrant{"330;90;0", 90}, Quadrant{"220;-30;0", 180},
+                                           Quadrant{"320;-100;0", -90}));
+
+TEST(PushStages, Stage1BringsTheObjectWithinTheRadius) {
+  SkillHarness h(kScene, {0.27, 0.03, 0.0});
+  h.set("object_pose", "270;30;0");
+  h.set("object_size", "50;50;50");
+  h.load("<Sequence><InitialPushPose target=\"380;0;0\"/><PushStage1 target=\"380;0;0\" radius_mm=\"30\"/></Sequence>");
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  EXPECT_LT(distance_mm(h.object_pose(), {0.38, 0.0}), 30.0 + 3.0);
+}
+
+TEST(PushStages, Stage2StopsOnTheTargetLine) {
+  SkillHarness h(kScene, {0.30, 0.04, 0.0});
+  h.set("object_pose", "300;40;0");
+  h.set("object_size", "50;50;50");
+  // Push toward -y (the line y = 0 through the target along theta = 0).
+  h.load("<Sequence><InitialPushPose target=\"300;-80;0\"/><PushStage2 target=\"380;0;0\"/></Sequence>");
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
+}
+
+TEST(PushStages, Stage3ReachesTheTarget) {
+  SkillHarness h(kScene, {0.33, 0.0, 0.0});
+  h.set("object_pose", "330;0;0");
+  h.set("object_size", "50;50;50");
+  h.load("<PushStage3 target=\"380;0;0\"/>");
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  EXPECT_LT(std::abs(h.object_pose().x_m - 0.38) * 1e3, 3.0);
+  EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
+}
+
+TEST(Halting, EverySkillStopsTheArmInTheHaltingTick) {
+  for (const char* xml : {"<MoveTo pose=\"250;50;200;0\"/>", "<CoarseReach look_from=\"250;-60;250;0\"/>",
+                          "<InitialPushPose target=\"380;0;0\"/>", "<Retract height_mm=\"300\"/>"}) {
+    SkillHarness h(kScene, {0.30, 0.0, 0.0});
+    h.set("object_pose", "300;0;0");
+    h.set("object_size", "50;50;50");
+    h.load(xml);
+    for (int i = 0; i < 5; ++i) ASSERT_EQ(h.tick(), NodeStatus::kRunning) << xml;
+    ASSERT_TRUE(h.robot().is_moving()) << xml;
+    // The halt commands the stop at once (in the halting tick); the arm then decelerates within
+    // its limits: from at most 300 mm/s at 1500 mm/s^2 that is <= 0.2 s and <= 30 mm.
+    const geometry::Pose4 at_halt = h.robot().end_effector_pose();
+    h.tree().halt();
+    h.robot().advance(0.2);
+    EXPECT_FALSE(h.robot().is_moving()) << xml << ": still moving 0.2 s after the halt";
+    const geometry::Pose4 after = h.robot().end_effector_pose();
+    EXPECT_LT(1e3 * (after.position() - at_halt.position()).norm(), 30.0) << xml;
+    // Nothing restarts it: the tree is idle.
+    h.robot().advance(0.5);
+    EXPECT_FALSE(h.robot().is_moving()) << xml;
+  }
+}
+
+TEST(Failures, TargetOutsideTheWorkspaceFailsAtOnceWithTheReason) {
+  for (const char* skill : {"PushStage1", "PushStage2", "PushStage3", "SingleStagePush", "InitialPushPose"}) {
+    SkillHarness h(kScene, {0.30, 0.0, 0.0});
+    h.set("object_pose", "300;0;0");
+    h.set("object_size", "50;50;50");
+    h.load(std::string("<") + skill + " target=\"700;0;0\"/>");
+    EXPECT_EQ(h.tick(), NodeStatus::kFailure) << skill;
+    EXPECT_NE(h.context().last_failure.find(std::string(skill) + ": target"), std::string::npos) << h.context().last_failure;
+    EXPECT_NE(h.context().last_failure.find("outside the workspace"), std::string::npos) << h.context().last_failure;
+  }
+}
+
+TEST(Failures, WithoutARobotTheSkillFailsWithAReason) {
+  bt::Factory factory;
+  register_skills(factory, nullptr);
+  bt::Tree tree = factory.create_tree_from_text(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><Retract/></BehaviorTree></root>", "<test>");
+  EXPECT_EQ(tree.tick_once(), NodeStatus::kFailure);
+}
+
+}  // namespace
+}  // namespace c2f::nodes::testing
