@@ -68,12 +68,15 @@ CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCal
   if (!blob) return fail(fmt::format("no object in view during the {}", phase_name(phase_)));
 
   if (phase_ == CoarsePhase::kProbe) {
-    const auto h = outline_height_from_two_views(
-        camera_pose(camera, bottleneck_).translation().z(),
-        linear_size_px(*bottleneck_blob_, params_.pixel_growth_px), camera_height_m,
-        linear_size_px(*blob, params_.pixel_growth_px));
-    if (!h || *h < -0.01 || *h > camera_pose(camera, bottleneck_).translation().z() - 0.01) {
-      return fail("height probe: the object's apparent size did not shrink with distance");
+    const double z1 = camera_pose(camera, bottleneck_).translation().z();
+    const double s1 = linear_size_px(*bottleneck_blob_, params_.pixel_growth_px);
+    const double s2 = linear_size_px(*blob, params_.pixel_growth_px);
+    const auto h = outline_height_from_two_views(z1, s1, camera_height_m, s2);
+    if (!h || *h < -0.01 || *h > z1 - 0.01) {
+      return fail(fmt::format("height probe: the object's apparent size did not shrink with distance "
+                              "({:.1f} px at {:.0f} mm, {:.1f} px at {:.0f} mm{})",
+                              s1, geometry::m_to_mm(z1), s2, geometry::m_to_mm(camera_height_m),
+                              bottleneck_blob_->touches_border ? "; cut off by the image border" : ""));
     }
     CoarseResult r;
     r.object = locate_object(*bottleneck_blob_, camera, bottleneck_, std::max(0.0, *h),

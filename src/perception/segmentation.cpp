@@ -65,19 +65,28 @@ std::optional<Blob> select_blob(const cv::Mat& mask, const SegmentationParams& p
   }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  double max_area = 0;
   std::vector<double> areas(contours.size());
+  std::vector<bool> on_border(contours.size());
+  double max_area = 0, max_inner_area = 0;
   for (size_t i = 0; i < contours.size(); ++i) {
     areas[i] = cv::contourArea(contours[i]) + cv::arcLength(contours[i], true) / 2 + 1;
+    const cv::Rect box = cv::boundingRect(contours[i]);
+    on_border[i] = box.x <= 0 || box.y <= 0 || box.br().x >= mask.cols || box.br().y >= mask.rows;
     max_area = std::max(max_area, areas[i]);
+    if (!on_border[i]) max_inner_area = std::max(max_inner_area, areas[i]);
   }
   if (max_area < params.min_area_px) return std::nullopt;
+  // Regions cut by the border (the table's edge, a neighbour half in view) are chosen only when
+  // nothing lies wholly inside the image.
+  const bool inner_only = max_inner_area >= params.min_area_px;
+  const double reference_area = inner_only ? max_inner_area : max_area;
 
   const cv::Point2d centre{(mask.cols - 1) / 2.0, (mask.rows - 1) / 2.0};
   std::optional<Blob> best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < contours.size(); ++i) {
-    if (areas[i] < params.min_area_px || areas[i] < params.candidate_area_fraction * max_area) {
+    if ((inner_only && on_border[i]) || areas[i] < params.min_area_px ||
+        areas[i] < params.candidate_area_fraction * reference_area) {
       continue;
     }
     const cv::Moments m = cv::moments(contours[i]);
@@ -90,9 +99,7 @@ std::optional<Blob> select_blob(const cv::Mat& mask, const SegmentationParams& p
       blob.area_px = areas[i];
       blob.centroid_px = centroid;
       blob.rect = cv::minAreaRect(contours[i]);
-      const cv::Rect box = cv::boundingRect(contours[i]);
-      blob.touches_border =
-          box.x <= 0 || box.y <= 0 || box.br().x >= mask.cols || box.br().y >= mask.rows;
+      blob.touches_border = on_border[i];
       best = std::move(blob);
     }
   }

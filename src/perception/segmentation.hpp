@@ -42,7 +42,8 @@ struct Blob {
 };
 
 /// The blob to localise (SegmentationParams::candidate_area_fraction), or nullopt when the mask
-/// holds no blob of at least min_area_px.
+/// holds no blob of at least min_area_px. Blobs wholly inside the image are preferred over blobs
+/// cut by its border (the table's edge, a neighbour half in view).
 std::optional<Blob> select_blob(const cv::Mat& mask, const SegmentationParams& params = {});
 
 }  // namespace c2f::perception

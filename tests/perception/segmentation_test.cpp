@@ -57,3 +57,14 @@ TEST(Segmentation, RejectsBadImages) {
   EXPECT_THROW(segment_objects(cv::Mat()), std::invalid_argument);
   EXPECT_THROW(segment_objects(cv::Mat(8, 8, CV_32FC1, cv::Scalar(0))), std::invalid_argument);
 }
+
+TEST(Segmentation, PrefersAnObjectWhollyInViewOverTheTableEdge) {
+  // The floor beyond the table's edge fills the right third; the object sits left of centre.
+  cv::Mat image(128, 128, CV_8UC1, cv::Scalar(200));
+  cv::rectangle(image, {86, 0}, {127, 127}, cv::Scalar(40), cv::FILLED);
+  cv::rectangle(image, {30, 50}, {50, 70}, cv::Scalar(40), cv::FILLED);
+  const auto blob = select_blob(segment_objects(image));
+  ASSERT_TRUE(blob);
+  EXPECT_FALSE(blob->touches_border);
+  EXPECT_NEAR(blob->centroid_px.x, 40, 0.6);
+}
