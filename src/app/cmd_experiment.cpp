@@ -1,0 +1,85 @@
+// `c2f experiment coarse|fine`: the paper's Table II and Table III protocols in simulation
+// (app/experiment/experiment.hpp), logged to the trial database and printed beside the paper.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "app/experiment/experiment.hpp"
+#include "app/registry.hpp"
+
+namespace c2f::app {
+namespace {
+
+using experiment::ExperimentOptions;
+using experiment::Protocol;
+
+struct CliOptions {
+  ExperimentOptions run;
+  std::vector<std::string> sets;
+};
+
+void add_common(CLI::App& cmd, CliOptions& o) {
+  cmd.add_option("--objects", o.run.objects, "Catalogue objects (default: cuboid,hexagon,octagon)")->delimiter(',');
+  cmd.add_option("--trials", o.run.trials, "Trials per object (and method) (default: coarse 10, fine 30)");
+  cmd.add_option("--seed", o.run.seed, "Seed of the run: every trial's seed derives from it")->capture_default_str();
+  cmd.add_option("--jobs,-j", o.run.jobs, "Trials run in parallel (threads); results are identical for any value")
+      ->capture_default_str();
+  cmd.add_option("--scene", o.run.scene_file, "Scene XML (default: sim/scenes/push_single.xml)");
+  cmd.add_option("--vision", o.run.vision, "CoarseReach localisation on every node that has the port")
+      ->check(CLI::IsMember({"geometric", "learned"}));
+  cmd.add_option("--set", o.sets, "Blackboard entry KEY=VALUE (after the scene's <Blackboard>)");
+  cmd.add_option("--db", o.run.db_file, "Trial database to log the run to")->capture_default_str();
+  cmd.add_flag("--no-db", o.run.no_db, "Do not keep the run (an in-memory database)");
+  cmd.add_flag("--resume", o.run.resume, "Continue the last unfinished run of the same command, skipping logged trials");
+  cmd.add_option("--max-trials", o.run.max_trials, "Run at most this many trials now; the run stays unfinished (--resume)");
+  cmd.add_flag("--json", o.run.json, "Machine-readable summary");
+  cmd.add_flag("!--no-paper", o.run.paper, "Do not print the paper's rows: exactly `c2f db summary --run N`");
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app, CommandContext& context) {
+  CLI::App* experiment = app.add_subcommand("experiment", "The paper's experiments in simulation (Tables II and III)");
+  experiment->require_subcommand(1);
+  for (const Protocol protocol : {Protocol::kCoarse, Protocol::kFine}) {
+    auto o = std::make_shared<CliOptions>();
+    o->run.protocol = protocol;
+    const bool fine = protocol == Protocol::kFine;
+    CLI::App* cmd = experiment->add_subcommand(
+        fine ? "fine" : "coarse",
+        fine ? "Table III: single- vs multi-stage pushing from 3 initial positions to a fixed target"
+             : "Table II: coarse localisation of objects at random poses");
+    add_common(*cmd, *o);
+    if (fine) {
+      cmd->add_option("--methods", o->run.methods, "single, multi or both")
+          ->delimiter(',')
+          ->check(CLI::IsMember({"single", "multi"}))
+          ->capture_default_str();
+      cmd->add_option("--tree", o->run.tree_file, "Multi-stage tree (default trees/push_to_pose.xml; e.g. trees/push_with_retry.xml)");
+      cmd->add_option("--single-tree", o->run.single_tree_file, "Single-stage tree (default trees/single_stage.xml)");
+      cmd->add_option("--tactile", o->run.tactile, "Contact-pose estimator of every pushing skill")
+          ->check(CLI::IsMember({"geometric", "learned"}));
+      cmd->add_option("--push", o->run.push, "Pushing motion")->check(CLI::IsMember({"discrete", "continuous"}))
+          ->capture_default_str();
+      cmd->add_flag("--one-sided", o->run.one_sided, "p that the multi-stage error is smaller (the paper's wording)");
+    }
+    cmd->callback([o, &context] {
+      try {
+        ExperimentOptions run = o->run;
+        for (const std::string& s : o->sets) {
+          const auto eq = s.find('=');
+          if (eq == std::string::npos || eq == 0) {
+            throw experiment::ExperimentBadInput{fmt::format("--set '{}': expected KEY=VALUE", s)};
+          }
+          run.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+        }
+        context.exit_code = experiment::run_experiment(run);
+      } catch (const experiment::ExperimentBadInput& e) {
+        fmt::print(stderr, "c2f experiment: {}\n", e.message);
+        context.exit_code = kExitBadInput;
+      }
+    });
+  }
+}
+
+}  // namespace c2f::app

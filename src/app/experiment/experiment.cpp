@@ -1,0 +1,299 @@
+#include "app/experiment/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "app/experiment/paper_reference.hpp"
+#include "app/experiment/parallel_runner.hpp"
+#include "app/experiment/port_overrides.hpp"
+#include "app/experiment/progress.hpp"
+#include "app/experiment/results_json.hpp"
+#include "app/experiment/trial_plan.hpp"
+#include "app/experiment/trial_runner.hpp"
+#include "app/sim_backend.hpp"
+#include "db/database.hpp"
+#include "db/queries.hpp"
+#include "db/tables.hpp"
+#include "db/trial_logger.hpp"
+#include "nodes/register_skills.hpp"
+#include "sim/input_error.hpp"
+
+namespace c2f::app::experiment {
+namespace {
+
+/// The Table II protocol's tree: CoarseReach from wherever the arm starts (its home pose).
+constexpr const char* kCoarseTreeSource = "<built-in coarse localisation tree>";
+constexpr const char* kCoarseTreeXml = R"(<?xml version="1.0"?>
+<root BTCPP_format="4" main_tree_to_execute="CoarseLocalisation">
+  <BehaviorTree ID="CoarseLocalisation">
+    <CoarseReach look_from="{look_from}" object_pose="{object_pose}" object_size="{object_size}"/>
+  </BehaviorTree>
+</root>
+)";
+
+const std::vector<std::string> kSimulatedSet{"cuboid", "hexagon", "octagon"};
+
+std::string read_text(const std::string& path, const char* what) {
+  std::ifstream in(path);
+  if (!in) throw ExperimentBadInput{fmt::format("{} {}: cannot read the file", what, path)};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct MethodSetup {
+  std::string method;
+  std::string tree_file;  ///< empty for the built-in coarse tree
+  TrialSetup setup;
+};
+
+/// The trees of the run with the ablation ports set, checked to load.
+std::vector<MethodSetup> make_setups(const ExperimentOptions& o, const sim::Scene& scene) {
+  std::vector<PortOverride> overrides;
+  std::vector<std::string> flags;
+  if (!o.vision.empty()) overrides.push_back({"vision", o.vision}), flags.push_back("--vision");
+  if (o.protocol == Protocol::kFine) {
+    if (!o.tactile.empty()) overrides.push_back({"tactile", o.tactile}), flags.push_back("--tactile");
+    if (o.push != "discrete") overrides.push_back({"push", o.push}), flags.push_back("--push");
+  }
+  bt::Factory catalogue;  // node types and ports only: no robot
+  nodes::register_skills(catalogue, nullptr);
+
+  std::vector<MethodSetup> setups;
+  const std::vector<std::string> methods = o.protocol == Protocol::kCoarse ? std::vector<std::string>{"coarse"} : o.methods;
+  for (const std::string& method : methods) {
+    MethodSetup m;
+    m.method = method;
+    m.tree_file = method == "coarse" ? "" : method == "single" ? o.single_tree_file : o.tree_file;
+    const std::string source = m.tree_file.empty() ? kCoarseTreeSource : m.tree_file;
+    const std::string xml = m.tree_file.empty() ? kCoarseTreeXml : read_text(m.tree_file, "--tree");
+    OverriddenTree tree;
+    try {
+      tree = apply_port_overrides(xml, source, catalogue, overrides);
+    } catch (const std::exception& e) {
+      throw ExperimentBadInput{e.what()};
+    }
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+      if (tree.applied[i] > 0) continue;
+      throw ExperimentBadInput{fmt::format("{} {}: no node of {} has a '{}' port{}", flags[i], overrides[i].value,
+                                           source, overrides[i].port,
+                                           overrides[i].port == "push" ? " (the pushing skills only push in discrete steps)" : "")};
+    }
+    m.setup.tree_xml = tree.xml;
+    m.setup.tree_source = source;
+    m.setup.blackboard = scene.blackboard;
+    m.setup.blackboard.insert(m.setup.blackboard.end(), o.sets.begin(), o.sets.end());
+    m.setup.models_dir = find_data_file("models");
+    m.setup.has_target = method != "coarse";
+    setups.push_back(std::move(m));
+  }
+  return setups;
+}
+
+sim::Scene trial_scene(const ExperimentOptions& o, const sim::Scene& base, const TrialSpec& spec) {
+  return o.protocol == Protocol::kCoarse ? coarse_trial_scene(base, spec, PlacementRegion{}) : fine_trial_scene(base, spec);
+}
+
+void log_outcome(db::TrialLogger& logger, TrialOutcome&& outcome) {
+  logger.begin_trial(outcome.info);
+  for (db::TransitionRow& row : outcome.transitions) logger.log_transition(std::move(row));
+  for (const db::SkillEvent& row : outcome.skill_events) logger.log_skill_event(row);
+  for (const db::Localisation& row : outcome.localisations) logger.log_localisation(row);
+  for (const db::Sample& row : outcome.samples) logger.log_sample(row);
+  logger.end_trial(outcome.result);
+}
+
+/// The logger of this invocation: a new run, or the last unfinished run of the same command.
+std::unique_ptr<db::TrialLogger> open_run(db::Database& database, const ExperimentOptions& o, const std::string& command,
+                                          const sim::Scene& scene, const std::vector<MethodSetup>& setups,
+                                          bool& resumed) {
+  resumed = false;
+  if (o.resume) {
+    const std::vector<db::RunRow> runs = db::list_runs(database);
+    for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
+      if (it->command != command) continue;
+      if (it->status != "running" && it->status != "aborted") break;  // the last such run is finished
+      resumed = true;
+      return std::make_unique<db::TrialLogger>(db::TrialLogger::resume(database, it->id));
+    }
+    fmt::print(stderr, "--resume: no unfinished run of `{}` in {}; starting a new run\n", command, o.db_file);
+  }
+  db::RunInfo run;
+  run.command = command;
+  const MethodSetup& main = setups.back();  // the multi-stage tree (or the coarse tree)
+  run.tree_file = main.tree_file.empty() ? kCoarseTreeSource : main.tree_file;
+  run.tree_xml = main.setup.tree_xml;
+  run.scene_file = o.scene_file;
+  run.scene_xml = read_text(o.scene_file, "--scene");
+  run.backend = "sim";
+  run.seed = static_cast<std::int64_t>(o.seed);
+  (void)scene;
+  return std::make_unique<db::TrialLogger>(database, run);
+}
+
+/// "PushStage3: contact lost ×2; ..." for the run's trials that did not succeed.
+std::string failure_summary(db::Database& database, std::int64_t run_id) {
+  std::map<std::string, int> reasons;
+  int n = 0;
+  for (const db::TrialRow& t : db::list_trials(database, run_filter(run_id))) {
+    if (t.result.status == db::TrialStatus::kSuccess) continue;
+    ++n;
+    ++reasons[fmt::format("{} {}: {}", t.info.method, t.info.object, t.result.reason)];
+  }
+  if (n == 0) return {};
+  std::string text = fmt::format("not successful: {} trial(s)\n", n);
+  for (const auto& [reason, count] : reasons) text += fmt::format("  {} x{}\n", reason, count);
+  return text;
+}
+
+}  // namespace
+
+ExperimentOptions resolve_defaults(ExperimentOptions o) {
+  if (o.objects.empty()) o.objects = kSimulatedSet;
+  if (o.trials == 0) o.trials = o.protocol == Protocol::kCoarse ? 10 : 30;
+  if (o.scene_file.empty()) o.scene_file = find_data_file("sim/scenes/push_single.xml");
+  if (o.tree_file.empty()) o.tree_file = find_data_file("trees/push_to_pose.xml");
+  if (o.single_tree_file.empty()) o.single_tree_file = find_data_file("trees/single_stage.xml");
+  return o;
+}
+
+std::string canonical_command(const ExperimentOptions& o) {
+  std::string c = fmt::format("c2f experiment {} --objects {} --trials {}", o.protocol == Protocol::kCoarse ? "coarse" : "fine",
+                              fmt::join(o.objects, ","), o.trials);
+  if (o.protocol == Protocol::kFine) c += fmt::format(" --methods {}", fmt::join(o.methods, ","));
+  c += fmt::format(" --seed {} --scene {}", o.seed, o.scene_file);
+  if (o.protocol == Protocol::kFine) {
+    if (std::find(o.methods.begin(), o.methods.end(), "multi") != o.methods.end()) c += " --tree " + o.tree_file;
+    if (std::find(o.methods.begin(), o.methods.end(), "single") != o.methods.end()) c += " --single-tree " + o.single_tree_file;
+    if (!o.tactile.empty()) c += " --tactile " + o.tactile;
+    if (o.push != "discrete") c += " --push " + o.push;
+  }
+  if (!o.vision.empty()) c += " --vision " + o.vision;
+  for (const auto& [k, v] : o.sets) c += fmt::format(" --set {}={}", k, v);
+  return c;
+}
+
+int run_experiment(const ExperimentOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ExperimentOptions o = resolve_defaults(options);
+  if (o.trials < 1) throw ExperimentBadInput{fmt::format("--trials {}: must be >= 1", o.trials)};
+  if (o.jobs < 1) throw ExperimentBadInput{fmt::format("--jobs {}: must be >= 1", o.jobs)};
+  if (o.max_trials < 0) throw ExperimentBadInput{fmt::format("--max-trials {}: must be >= 0", o.max_trials)};
+  if (o.protocol == Protocol::kFine && o.methods.empty()) throw ExperimentBadInput{"--methods: give single, multi or both"};
+
+  sim::Scene scene;
+  try {
+    scene = sim::load_scene(o.scene_file);
+    for (const std::string& object : o.objects) {
+      sim::Scene probe = scene;
+      sim::set_object_type(probe, 0, object);
+    }
+  } catch (const sim::InputError& e) {
+    throw ExperimentBadInput{e.what()};
+  }
+  if (o.protocol == Protocol::kFine && scene.initial_poses.empty()) {
+    throw ExperimentBadInput{fmt::format("{}: the fine protocol needs <InitialPose name=... pose=.../> entries", o.scene_file)};
+  }
+
+  const std::vector<TrialSpec> plan = o.protocol == Protocol::kCoarse
+                                          ? coarse_plan(o.objects, o.trials, o.seed)
+                                          : fine_plan(o.objects, o.methods, o.trials, scene.initial_poses, o.seed);
+  const std::vector<MethodSetup> setups = make_setups(o, scene);
+  std::map<std::string, const TrialSetup*> setup_of;
+  for (const MethodSetup& m : setups) {
+    setup_of[m.method] = &m.setup;
+    try {
+      check_trial_setup(trial_scene(o, scene, plan.front()), m.setup);
+    } catch (const std::exception& e) {
+      throw ExperimentBadInput{e.what()};
+    }
+  }
+
+  const std::string command = canonical_command(o);
+  std::optional<db::Database> database;
+  std::unique_ptr<db::TrialLogger> logger;
+  bool resumed = false;
+  std::set<int> done;
+  try {
+    database.emplace(db::Database::open(o.no_db ? ":memory:" : o.db_file, db::OpenMode::kReadWrite));
+    logger = open_run(*database, o, command, scene, setups, resumed);
+    if (resumed) done = logger->completed_trial_indices();
+  } catch (const db::DbError& e) {
+    throw ExperimentBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
+  }
+
+  std::vector<TrialSpec> todo;
+  for (const TrialSpec& t : plan) {
+    if (!done.contains(t.index)) todo.push_back(t);
+  }
+  if (o.max_trials > 0 && static_cast<int>(todo.size()) > o.max_trials) todo.resize(static_cast<std::size_t>(o.max_trials));
+
+  const char* label = o.protocol == Protocol::kCoarse ? "coarse" : "fine";
+  if (!o.json) {
+    fmt::print("c2f experiment {}: {} trials ({} object(s) x {}{} trials), seed {}, {} job(s){}\n", label, plan.size(),
+               o.objects.size(), o.protocol == Protocol::kFine ? fmt::format("{} method(s) x ", o.methods.size()) : "",
+               o.trials, o.seed, o.jobs,
+               resumed ? fmt::format("; resuming run {} ({} trials already logged)", logger->run_id(), done.size()) : "");
+    std::fflush(stdout);
+  }
+  int ran = 0;
+  {
+    Progress progress(label, static_cast<int>(todo.size()));
+    try {
+      run_trials(
+          todo, o.jobs,
+          [&](const TrialSpec& spec) { return run_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method)); },
+          [&](const TrialSpec&, TrialOutcome&& outcome) {
+            const bool ok = outcome.result.status == db::TrialStatus::kSuccess;
+            log_outcome(*logger, std::move(outcome));
+            ++ran;
+            progress.advance(!ok);
+          });
+    } catch (const db::DbError& e) {
+      throw ExperimentBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
+    }
+  }
+  const bool complete = done.size() + static_cast<std::size_t>(ran) == plan.size();
+  if (complete) logger->finish_run(db::RunStatus::kFinished);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const std::int64_t run_id = logger->run_id();
+
+  if (o.json) {
+    fmt::print("{}\n", results_json(*database, run_id, o.protocol == Protocol::kCoarse, o.objects, o.methods, o.one_sided,
+                                    o.no_db ? std::nullopt : std::optional(run_id), wall_s)
+                           .dump());
+    return 0;
+  }
+  if (o.protocol == Protocol::kCoarse) {
+    const auto reference = paper_table2(o.objects);
+    fmt::print("{}", db::format_table2(db::table2_summary(*database, run_id), o.paper ? &reference : nullptr, "paper"));
+  } else {
+    const auto reference = paper_table3(o.objects);
+    fmt::print("{}", db::format_table3(db::table3_summary(*database, run_id), o.paper ? &reference : nullptr, "paper",
+                                       o.one_sided));
+  }
+  if (o.paper) fmt::print("{}", paper_reference_note(o.objects));
+  fmt::print("{}", failure_summary(*database, run_id));
+  const std::size_t logged = done.size() + static_cast<std::size_t>(ran);
+  if (o.no_db) {
+    fmt::print("{} trials in {:.1f} s wall (not logged: --no-db)\n", ran, wall_s);
+  } else {
+    fmt::print("run {} in {}: {} trials run now, {}/{} logged, {:.1f} s wall{}\n", run_id, o.db_file, ran, logged,
+               plan.size(), wall_s,
+               complete ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table", label[0] == 'c' ? 2 : 3,
+                                      run_id, o.one_sided ? " --one-sided" : "")
+                        : "; unfinished: continue with --resume");
+  }
+  return 0;
+}
+
+}  // namespace c2f::app::experiment

@@ -1,0 +1,235 @@
+#include "app/experiment/trial_runner.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "app/executor.hpp"
+#include "app/trial_metrics.hpp"
+#include "bt/factory.hpp"
+#include "bt/load_error.hpp"
+#include "db/bt_observer.hpp"
+#include "geometry/units.hpp"
+#include "nodes/pose_ports.hpp"
+#include "nodes/register_skills.hpp"
+#include "sim/sim_robot.hpp"
+
+namespace c2f::app::experiment {
+namespace {
+
+using geometry::m_to_mm;
+using geometry::rad_to_deg;
+
+db::PlanarPoseMm to_mm(const geometry::Pose2& p) { return {m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad)}; }
+
+/// Buffers the skills' events as database rows, with the ground truth of object 0 (the
+/// protocol's scenes have one object to push).
+class OutcomeRecorder final : public nodes::SkillEventSink, public bt::TransitionObserver {
+ public:
+  OutcomeRecorder(const sim::SimRobot& robot, TrialOutcome& outcome) : robot_(robot), outcome_(outcome) {}
+
+  void on_transition(const bt::Transition& t) override { outcome_.transitions.push_back(db::to_row(t)); }
+
+  void on_skill_event(const nodes::SkillEventRecord& e) override {
+    if (e.kind == "start") {
+      starts_[e.node_path] = e.time_s;
+      return;
+    }
+    db::SkillEvent row;
+    row.path = e.node_path;
+    row.skill = e.skill;
+    if (e.skill == "PushStage1") row.stage = 1;
+    if (e.skill == "PushStage2") row.stage = 2;
+    if (e.skill == "PushStage3") row.stage = 3;
+    const auto start = starts_.find(e.node_path);
+    row.start_time_s = start != starts_.end() ? start->second : e.time_s;
+    if (start != starts_.end()) starts_.erase(start);
+    row.end_time_s = e.time_s;
+    row.result = e.kind;
+    row.details = e.details;
+    outcome_.skill_events.push_back(std::move(row));
+  }
+
+  void on_localisation(const nodes::LocalisationRecord& l) override {
+    db::Localisation row;
+    row.time_s = l.time_s;
+    row.kind = l.kind == "coarse" ? "coarse" : "relocalise";  // ObjectAtPose's "check" is a relocalisation
+    row.estimate_x_mm = m_to_mm(l.estimate.x_m);
+    row.estimate_y_mm = m_to_mm(l.estimate.y_m);
+    const geometry::Pose2 truth = robot_.world().object_pose(0);
+    const auto period = metric_symmetry(robot_.world().object_spec(0));
+    if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
+    row.truth = to_mm(truth);
+    if (auto e = geometry::symmetric_angle_error(l.estimate.theta_rad, truth.theta_rad, period)) {
+      row.error_theta_deg = rad_to_deg(*e);
+    }
+    outcome_.localisations.push_back(std::move(row));
+  }
+
+  void on_push_sample(const nodes::PushSampleRecord& s) override {
+    ++outcome_.result.pushes;
+    db::Sample row;
+    row.time_s = s.time_s;
+    row.ee_x_mm = m_to_mm(s.end_effector.x_m);
+    row.ee_y_mm = m_to_mm(s.end_effector.y_m);
+    row.ee_z_mm = m_to_mm(s.end_effector.z_m);
+    row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
+    row.object = to_mm(robot_.world().object_pose(0));
+    row.stage = s.stage;
+    if (s.in_contact) {
+      row.contact_depth_mm = m_to_mm(s.contact_depth_m);
+      row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
+    }
+    outcome_.samples.push_back(std::move(row));
+  }
+
+  /// Skills still running when the trial ended.
+  void close_open_skills() {
+    for (const auto& [path, start_s] : starts_) {
+      db::SkillEvent row;
+      row.path = path;
+      row.skill = path.substr(path.rfind('/') + 1);
+      row.start_time_s = start_s;
+      row.result = "running";
+      outcome_.skill_events.push_back(std::move(row));
+    }
+    starts_.clear();
+  }
+
+ private:
+  const sim::SimRobot& robot_;
+  TrialOutcome& outcome_;
+  std::map<std::string, double> starts_;
+};
+
+std::shared_ptr<nodes::SkillContext> make_context(sim::SimRobot& robot, const sim::Scene& scene,
+                                                  const TrialSetup& setup) {
+  auto context = std::make_shared<nodes::SkillContext>();
+  context->robot = &robot;
+  context->models_dir = setup.models_dir;
+  context->workspace.x_min_m = scene.table.x_min_m;
+  context->workspace.x_max_m = scene.table.x_max_m;
+  context->workspace.y_min_m = scene.table.y_min_m;
+  context->workspace.y_max_m = scene.table.y_max_m;
+  context->workspace.radius_min_m = robot.arm().workspace().radius_min_m;
+  context->workspace.radius_max_m = robot.arm().workspace().radius_max_m;
+  return context;
+}
+
+/// Builds the tree and writes the blackboard; throws std::runtime_error for bad input.
+bt::Tree load_tree(bt::Factory& factory, const TrialSetup& setup) {
+  bt::Tree tree = [&] {
+    try {
+      return factory.create_tree_from_text(setup.tree_xml, setup.tree_source);
+    } catch (const bt::LoadError& e) {
+      throw std::runtime_error(e.what());
+    }
+  }();
+  for (const auto& [key, value] : setup.blackboard) {
+    try {
+      tree.root_blackboard()->set_from_string(key, value);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("blackboard {}={}: {}", key, value, e.what()));
+    }
+  }
+  return tree;
+}
+
+std::optional<geometry::Pose2> blackboard_target(const bt::Blackboard& bb) {
+  if (!bb.get_entry("target")) return std::nullopt;
+  try {
+    return bb.get<geometry::Pose2>("target");
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+void check_trial_setup(const sim::Scene& scene, const TrialSetup& setup) {
+  sim::SimRobot robot(scene, 1);
+  auto context = make_context(robot, scene, setup);
+  bt::Factory factory;
+  factory.set_clock(std::make_shared<bt::ManualClock>(robot.now_s()));
+  nodes::register_skills(factory, context);
+  bt::Tree tree = load_tree(factory, setup);
+  if (setup.has_target && !blackboard_target(*tree.root_blackboard())) {
+    throw std::runtime_error(fmt::format("{}: no \"target\" pose \"x;y;theta\" on the blackboard (the scene's "
+                                         "<Blackboard> or --set target=...)",
+                                         setup.tree_source));
+  }
+}
+
+TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const TrialSetup& setup) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  TrialOutcome out;
+  sim::SimRobot robot(scene, spec.seed);
+  auto context = make_context(robot, scene, setup);
+  OutcomeRecorder recorder(robot, out);
+  context->events = &recorder;
+
+  auto clock = std::make_shared<bt::ManualClock>(robot.now_s());
+  bt::Factory factory;
+  factory.set_clock(clock);
+  nodes::register_skills(factory, context);
+  bt::Tree tree = load_tree(factory, setup);
+  tree.add_observer(std::shared_ptr<bt::TransitionObserver>(&recorder, [](bt::TransitionObserver*) {}));
+
+  const sim::ObjectSpec& object = robot.world().object_spec(0);
+  out.info.trial_index = spec.index;
+  out.info.method = spec.method;
+  out.info.object = spec.object;
+  if (spec.method != "coarse") {
+    out.info.position_index = spec.position_index;
+    out.info.orientation_index = spec.orientation_index;
+  }
+  out.info.seed = static_cast<std::int64_t>(spec.seed);
+  for (const auto& v : object.footprint_m) out.info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
+  out.info.initial = to_mm(robot.world().object_pose(0));
+  const std::optional<geometry::Pose2> target =
+      setup.has_target ? blackboard_target(*tree.root_blackboard()) : std::nullopt;
+  if (target) out.info.target = to_mm(*target);
+
+  ExecutorOptions options;
+  options.tick_period_s = setup.tick_period_s;
+  options.max_ticks = setup.max_ticks;
+  Executor executor(tree, clock, options);
+  executor.set_between_ticks([&robot](double period_s) { robot.advance(period_s); });
+  ExecutionResult result;
+  std::string error;
+  try {
+    result = executor.run();
+  } catch (const std::exception& e) {
+    error = fmt::format("error while ticking: {}", e.what());
+    result.status = bt::NodeStatus::kFailure;
+  }
+  recorder.close_open_skills();
+
+  db::TrialResult& r = out.result;
+  const ObjectMetrics metrics =
+      object_metrics(robot.world().object_name(0), object, robot.world().object_pose(0), target, {});
+  r.final_pose = to_mm(metrics.final_pose);
+  if (metrics.err_x_m) r.error_x_mm = m_to_mm(*metrics.err_x_m);
+  if (metrics.err_y_m) r.error_y_mm = m_to_mm(*metrics.err_y_m);
+  if (metrics.err_theta_rad) r.error_theta_deg = rad_to_deg(*metrics.err_theta_rad);
+  const bool faulted = !error.empty() || !robot.fault().empty();
+  const bool success = result.status == bt::NodeStatus::kSuccess && !faulted;
+  r.status = success ? db::TrialStatus::kSuccess : faulted ? db::TrialStatus::kFault : db::TrialStatus::kFailure;
+  if (!error.empty()) {
+    r.reason = error;
+  } else if (!robot.fault().empty()) {
+    r.reason = "fault: " + robot.fault();
+  } else if (!success) {
+    r.reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : context->last_failure;
+    if (r.reason.empty()) r.reason = "the tree returned FAILURE";
+  }
+  r.sim_time_s = robot.now_s();
+  r.ticks = result.ticks;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return out;
+}
+
+}  // namespace c2f::app::experiment
