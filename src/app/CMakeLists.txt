@@ -25,3 +25,4 @@ target_link_libraries(c2f PRIVATE
 # `c2f collect | train | eval` (perception, helper E).
 target_sources(c2f PRIVATE cmd_collect.cpp cmd_train.cpp cmd_eval.cpp coarse_data.cpp tactile_data.cpp)
 target_link_libraries(c2f PRIVATE c2f_sim c2f_perception)
+add_subdirectory(experiment)  # `c2f experiment` (helper H)
