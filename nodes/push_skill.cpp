@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/object_centre.hpp"
@@ -21,6 +22,7 @@ bt::PortsList PushSkill::common_ports() {
           bt::input_port<geometry::Pose2>("object_pose", "{object_pose}",
                                           "Last vision estimate of the object pose (mm, mm, deg)"),
           bt::input_port<std::string>("tactile", "geometric", "Tactile contact-pose estimator: geometric | learned"),
+          bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
           bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each discrete pushing move (mm)"),
           bt::output_port<geometry::Pose2>("object_estimate", "{object_estimate}",
                                            "Object centre estimated from the sensor pose and the object size (mm)")};
@@ -34,6 +36,13 @@ double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::
   return c >= s ? size.length_m / 2 : size.width_m / 2;
 }
 
+geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m) {
+  const Eigen::Vector2d u{std::cos(target.theta_rad), std::sin(target.theta_rad)};
+  const double side = u.dot(p_object - target.position()) >= 0 ? 1.0 : -1.0;
+  const Eigen::Vector2d p = target.position() + side * short_m * u;
+  return {p.x(), p.y(), target.theta_rad};
+}
+
 Eigen::Vector2d PushSkill::centre_estimate(const PushReading& r) const {
   return control::estimate_object_centre(r.X_TableSensor, robot().tactile_calibration().dome_radius_m,
                                          r.contact.depth_m, r.contact.angle_rad, half_extent_m_);
@@ -42,6 +51,21 @@ Eigen::Vector2d PushSkill::centre_estimate(const PushReading& r) const {
 std::string PushSkill::summary(const Eigen::Vector2d& c) const {
   return fmt::format("estimated centre ({:.1f}, {:.1f}) mm after {} steps", m_to_mm(c.x()), m_to_mm(c.y()),
                      pusher_ ? pusher_->steps() : 0);
+}
+
+void PushSkill::start_approach(const control::PushPlan& plan) {
+  approach_ = FaceApproach(plan, {});
+  phase_ = Phase::kApproaching;
+}
+
+control::PushPlan PushSkill::plan_for(const geometry::Pose2& object, double direction_rad) const {
+  const robot::TactileCalibration calib = robot().tactile_calibration();
+  control::PushPlanParams params;
+  params.sensor_height_m = push_height_m_;
+  params.safe_height_m = std::max(0.15, size_.height_m + 0.1);
+  params.dome_radius_m = calib.dome_radius_m;
+  params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
+  return control::plan_push(robot().end_effector_pose(), object, {size_.length_m, size_.width_m}, direction_rad, params);
 }
 
 bt::NodeStatus PushSkill::start() {
@@ -59,13 +83,20 @@ bt::NodeStatus PushSkill::start() {
   pusher_->reset();
   half_extent_m_ = face_half_extent_m(size_, try_get_input<geometry::Pose2>("object_pose"),
                                       robot().end_effector_pose().r_rad);
+  push_height_m_ = geometry::mm_to_m(get_input<double>("push_height_mm"));
   phase_ = Phase::kPushing;
   if (std::string why = begin(); !why.empty()) return fail(why);
   return running();
 }
 
 bt::NodeStatus PushSkill::running() {
-  if (std::optional<bt::NodeStatus> a = approach()) return *a;
+  if (phase_ == Phase::kApproaching) {
+    const FaceApproach::State s = approach_.update(robot());
+    if (s == FaceApproach::State::kFailed) return fail(approach_.failure());
+    if (s == FaceApproach::State::kMoving) return bt::NodeStatus::kRunning;
+    phase_ = Phase::kPushing;
+    pusher_->reset();
+  }
   if (robot().is_moving()) return bt::NodeStatus::kRunning;
   if (phase_ == Phase::kBackingOff) return succeed(summary(last_centre_));
   const PushReading reading = pusher_->sense(robot());

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bt/ports.hpp"
+#include "nodes/face_approach.hpp"
 #include "nodes/skill_node.hpp"
 #include "nodes/tactile_pusher.hpp"
 
@@ -23,9 +24,11 @@ class PushSkill : public SkillNode {
  protected:
   /// Called after the common ports are read: return a failure reason, or empty to push.
   virtual std::string begin() { return {}; }
-  /// True before pushing starts while the skill still needs the arm for an approach; the base
-  /// only pushes when this returns false. Default: none.
-  virtual std::optional<bt::NodeStatus> approach() { return std::nullopt; }
+  /// Makes the skill first move the sensor onto the face `plan` names (FaceApproach) before
+  /// pushing. Call from begin().
+  void start_approach(const control::PushPlan& plan);
+  /// A plan to push `object` along `direction_rad` from the arm's current pose.
+  control::PushPlan plan_for(const geometry::Pose2& object, double direction_rad) const;
   /// The stage's termination test on the estimated centre.
   virtual bool done(const Eigen::Vector2d& p_centre, const PushReading& reading) = 0;
   /// The target bearing (rad) to drive to 0 from this reading.
@@ -40,6 +43,8 @@ class PushSkill : public SkillNode {
   bt::NodeStatus start() final;
   bt::NodeStatus running() final;
 
+  /// The push height (dome centre above the table) for approaches, m.
+  double push_height_m_ = 0.02;
   /// The estimated centre of the object for a reading in contact.
   Eigen::Vector2d centre_estimate(const PushReading& reading) const;
   double half_extent_m() const { return half_extent_m_; }
@@ -51,7 +56,8 @@ class PushSkill : public SkillNode {
   int stage_;
 
  private:
-  enum class Phase { kPushing, kBackingOff };
+  enum class Phase { kApproaching, kPushing, kBackingOff };
+  FaceApproach approach_;
   std::unique_ptr<TactilePusher> pusher_;
   Phase phase_ = Phase::kPushing;
   double half_extent_m_ = 0;
@@ -61,6 +67,10 @@ class PushSkill : public SkillNode {
 /// Half the object's size across the face being pushed: for near-square footprints (boxes with
 /// equal sides, regular polygons, whose minimum-area rectangle's short side spans two flats) the
 /// apothem, half the width; for elongated ones the half extent along `push_direction_rad`.
+/// The point `short_m` before `target` along its orientation line, on the side of `p_object`
+/// (where the object comes from): stages 1 and 2 aim there, leaving the last stretch to stage 3.
+geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m);
+
 double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
                           double push_direction_rad);
 

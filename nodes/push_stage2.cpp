@@ -7,6 +7,7 @@
 
 #include "control/target_alignment.hpp"
 #include "control/termination.hpp"
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 
 namespace c2f::nodes {
@@ -14,6 +15,12 @@ namespace c2f::nodes {
 bt::PortsList PushStage2::provided_ports() {
   bt::PortsList p = common_ports();
   p.insert(bt::input_port<double>("tolerance_mm", 1.0, "Stage 2 ends within this distance of the target line (mm)"));
+  p.insert(bt::input_port<double>("stop_short_mm", 0.0,
+                                  "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
+  p.insert(bt::input_port<geometry::Pose2>("start_estimate", "{object_estimate}",
+                                          "The object centre estimated by the previous push (mm)"));
+  p.insert(bt::input_port<double>("reapproach_deg", 30.0,
+                                  "Re-approach the face opposite the line when the push must turn more than this (deg)"));
   return p;
 }
 
@@ -23,6 +30,22 @@ std::string PushStage2::begin() {
   tolerance_m_ = geometry::mm_to_m(t_mm);
   direction_rad_.reset();
   previous_distance_m_.reset();
+  if (const auto estimate = try_get_input<geometry::Pose2>("start_estimate")) {
+    const double heading = robot().end_effector_pose().r_rad;
+    direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_);
+    const double turn = std::abs(geometry::wrap_angle(*direction_rad_ - heading));
+    if (turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
+      // The estimate's orientation is the heading it was pushed with: its faces are square to it.
+      start_approach(plan_for({estimate->x_m, estimate->y_m, heading}, *direction_rad_));
+      set_half_extent_m(face_half_extent_m(size_, *estimate, *direction_rad_));
+    }
+  }
+  const double short_mm = get_input<double>("stop_short_mm");
+  if (!(short_mm >= 0)) return fmt::format("stop_short_mm = {}: must be >= 0", short_mm);
+  if (short_mm > 0) {
+    const auto object = try_get_input<geometry::Pose2>("object_pose");
+    target_ = stop_short_of(target_, object ? object->position() : target_.position(), geometry::mm_to_m(short_mm));
+  }
   return {};
 }
 

@@ -15,7 +15,6 @@ class PushStage3 : public PushSkill {
 
  protected:
   std::string begin() override;
-  std::optional<bt::NodeStatus> approach() override;
   bool done(const Eigen::Vector2d& p_centre, const PushReading& reading) override;
   double bearing(const Eigen::Vector2d& p_centre, const PushReading& reading) override;
   double forward_limit(const Eigen::Vector2d& p_centre) override;
@@ -23,8 +22,6 @@ class PushStage3 : public PushSkill {
  private:
   double tolerance_m_ = 0.0005;
   double direction_rad_ = 0;
-  FaceApproach approach_;
-  bool in_contact_ = false;
 };
 
 }  // namespace c2f::nodes
