@@ -26,3 +26,7 @@ target_link_libraries(c2f PRIVATE
 target_sources(c2f PRIVATE cmd_collect.cpp cmd_train.cpp cmd_eval.cpp coarse_data.cpp tactile_data.cpp)
 target_link_libraries(c2f PRIVATE c2f_sim c2f_perception)
 add_subdirectory(experiment)  # `c2f experiment` (helper H)
+# The sim backend of `c2f run` and `c2f demo` (helper F).
+target_sources(c2f PRIVATE sim_backend.cpp trial_metrics.cpp cmd_demo.cpp)
+target_link_libraries(c2f PRIVATE c2f_nodes c2f_sim)
+target_compile_definitions(c2f PRIVATE C2F_DATA_DIR_BUILD="${C2F_DATA_DIR_BUILD}" C2F_DATA_DIR_INSTALL="${C2F_DATA_DIR_INSTALL}")

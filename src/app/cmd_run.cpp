@@ -9,6 +9,7 @@
 #include "app/executor.hpp"
 #include "app/node_factory.hpp"
 #include "app/registry.hpp"
+#include "app/sim_backend.hpp"
 #include "app/transition_recorder.hpp"
 #include "bt/console_logger.hpp"
 #include "bt/load_error.hpp"
@@ -24,6 +25,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool verbose = false;
   bool json = false;
+  SimRunOptions sim;  // --backend sim (app/sim_backend.hpp)
 };
 
 struct BadInput {
@@ -40,6 +42,9 @@ std::pair<std::string, std::string> parse_set(const std::string& text) {
 }
 
 int run_tree(const RunOptions& o) {
+  if (o.backend == "sim") {
+    return run_sim({o.tree_file, [&] { std::vector<std::pair<std::string, std::string>> v; for (const auto& s : o.sets) v.push_back(parse_set(s)); return v; }(), o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file}, o.sim);
+  }
   if (o.backend != "none") {
     throw BadInput{fmt::format("--backend '{}': only 'none' is built so far (sim and mg400 are not yet available)",
                                o.backend)};
@@ -114,9 +119,13 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--set", o->sets, "KEY=VALUE: write a root blackboard entry before the first tick");
   cmd->add_flag("--verbose", o->verbose, "Print every transition: time, path, previous -> new");
   cmd->add_flag("--json", o->json, "Print {\"status\", \"ticks\", \"transitions\": [[t_s, path, prev, new], ...]}");
+  add_sim_options(*cmd, o->sim);
   cmd->callback([o, &context] {
     try {
       context.exit_code = run_tree(*o);
+    } catch (const SimBadInput& e) {
+      fmt::print(stderr, "{}\n", e.message);
+      context.exit_code = kExitBadInput;
     } catch (const BadInput& e) {
       fmt::print(stderr, "{}\n", e.message);
       context.exit_code = kExitBadInput;

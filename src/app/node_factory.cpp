@@ -1,11 +1,13 @@
 #include "app/node_factory.hpp"
 
+#include "nodes/register_skills.hpp"
+
 namespace c2f::app {
 
 std::unique_ptr<bt::Factory> make_node_factory(std::shared_ptr<bt::Clock> clock) {
   auto factory = std::make_unique<bt::Factory>();  // registers the built-ins
   if (clock) factory->set_clock(std::move(clock));
-  // Skill nodes (nodes/) register here once that module exists.
+  nodes::register_skills(*factory, nullptr);  // skills load and validate; they fail without a robot
   return factory;
 }
 
