@@ -17,9 +17,9 @@
     <Sequence>
       <CoarseReach look_from="{look_from}" object_pose="{object_pose}" object_size="{object_size}"/>
       <InitialPushPose object_pose="{object_pose}" object_size="{object_size}" target="{stage2_target}"/>
-      <PushStage1 target="{stage2_target}" radius_mm="20" object_size="{object_size}" object_estimate="{object_estimate}"/>
+      <PushStage1 target="{stage2_target}" radius_mm="40" object_size="{object_size}" object_estimate="{object_estimate}"/>
       <PushStage2 target="{stage2_target}" object_size="{object_size}" object_estimate="{object_estimate}"/>
-      <Relocalise look_at="{object_estimate}" object_pose="{object_pose}" object_size="{object_size}"/>
+      <Relocalise height_mm="230" look_at="{object_estimate}" object_pose="{object_pose}" object_size="{object_size}"/>
       <PushStage3 target="{stage3_target}" object_pose="{object_pose}" object_size="{object_size}" object_estimate="{object_estimate}"/>
       <Retract height_mm="200"/>
     </Sequence>
