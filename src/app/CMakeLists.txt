@@ -8,6 +8,7 @@ add_executable(c2f
   cmd_scene.cpp
   cmd_nodes.cpp
   cmd_run.cpp
+  cmd_robot.cpp
   executor.cpp
   node_factory.cpp
 )
@@ -22,11 +23,14 @@ target_link_libraries(c2f PRIVATE
   nlohmann_json::nlohmann_json
   tinyxml2::tinyxml2
 )
-# `c2f collect | train | eval` (perception, helper E).
-target_sources(c2f PRIVATE cmd_collect.cpp cmd_train.cpp cmd_eval.cpp coarse_data.cpp tactile_data.cpp)
-target_link_libraries(c2f PRIVATE c2f_sim c2f_perception)
-add_subdirectory(experiment)  # `c2f experiment` (helper H)
 # The sim backend of `c2f run` and `c2f demo` (helper F).
 target_sources(c2f PRIVATE sim_backend.cpp trial_metrics.cpp cmd_demo.cpp)
 target_link_libraries(c2f PRIVATE c2f_nodes c2f_sim)
 target_compile_definitions(c2f PRIVATE C2F_DATA_DIR_BUILD="${C2F_DATA_DIR_BUILD}" C2F_DATA_DIR_INSTALL="${C2F_DATA_DIR_INSTALL}")
+# The mg400 backend of `c2f run` and `c2f robot check` (helper G).
+target_sources(c2f PRIVATE mg400_backend.cpp)
+target_link_libraries(c2f PRIVATE c2f_mg400)
+add_subdirectory(experiment)  # `c2f experiment` (helper H)
+# `c2f collect | train | eval` (perception, helper E).
+target_sources(c2f PRIVATE cmd_collect.cpp cmd_train.cpp cmd_eval.cpp coarse_data.cpp tactile_data.cpp)
+target_link_libraries(c2f PRIVATE c2f_sim c2f_perception)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/executor.hpp"
+#include "app/mg400_backend.hpp"
 #include "app/node_factory.hpp"
 #include "app/registry.hpp"
 #include "app/sim_backend.hpp"
@@ -26,6 +27,7 @@ struct RunOptions {
   bool verbose = false;
   bool json = false;
   SimRunOptions sim;  // --backend sim (app/sim_backend.hpp)
+  Mg400RunOptions mg400;  // --backend mg400 (app/mg400_backend.hpp)
 };
 
 struct BadInput {
@@ -45,6 +47,7 @@ int run_tree(const RunOptions& o) {
   if (o.backend == "sim") {
     return run_sim({o.tree_file, [&] { std::vector<std::pair<std::string, std::string>> v; for (const auto& s : o.sets) v.push_back(parse_set(s)); return v; }(), o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file}, o.sim);
   }
+  if (o.backend == "mg400") return run_mg400({o.tree_file, [&] { std::vector<std::pair<std::string, std::string>> v; for (const auto& s : o.sets) v.push_back(parse_set(s)); return v; }(), o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file}, o.mg400, o.sim);
   if (o.backend != "none") {
     throw BadInput{fmt::format("--backend '{}': only 'none' is built so far (sim and mg400 are not yet available)",
                                o.backend)};
@@ -120,6 +123,7 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--verbose", o->verbose, "Print every transition: time, path, previous -> new");
   cmd->add_flag("--json", o->json, "Print {\"status\", \"ticks\", \"transitions\": [[t_s, path, prev, new], ...]}");
   add_sim_options(*cmd, o->sim);
+  add_mg400_options(*cmd, o->mg400);
   cmd->callback([o, &context] {
     try {
       context.exit_code = run_tree(*o);

@@ -8,6 +8,7 @@ void register_all_commands(CLI::App& app, CommandContext& context) {
   add_validate_command(app, context);
   add_nodes_command(app, context);
   add_run_command(app, context);
+  add_robot_command(app, context);
   add_demo_command(app, context);
   add_scene_command(app, context);
   add_experiment_command(app, context);

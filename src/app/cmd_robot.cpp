@@ -1,0 +1,122 @@
+// `c2f robot check --ip IP`: connects to an MG400's three TCP/IP ports, reads its mode and pose
+// and a second of feedback packets, moves nothing, enables nothing. Exit 0 when the arm is
+// reachable and not in alarm, 1 when it is unreachable or in alarm, 2 for bad options.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "app/registry.hpp"
+#include "robot/mg400/mg400_client.hpp"
+
+namespace c2f::app {
+namespace {
+
+using namespace std::chrono_literals;
+namespace mg = robot::mg400;
+
+struct CheckOptions {
+  mg::Mg400Endpoint endpoint;
+  int timeout_ms = 2000;
+  double listen_s = 1.0;
+  bool json = false;
+};
+
+int run_check(const CheckOptions& o) {
+  nlohmann::ordered_json out;
+  out["host"] = o.endpoint.host;
+  out["ports"] = {o.endpoint.dashboard_port, o.endpoint.motion_port, o.endpoint.feedback_port};
+  const auto report_failure = [&](const std::string& why) {
+    if (o.json) {
+      out["ok"] = false;
+      out["error"] = why;
+      fmt::print("{}\n", out.dump());
+    } else {
+      fmt::print(stderr, "MG400 check failed: {}\n", why);
+    }
+    return kExitTaskFailed;
+  };
+  try {
+    mg::ClientTimeouts timeouts;
+    timeouts.connect = std::chrono::milliseconds(o.timeout_ms);
+    timeouts.reply = std::chrono::milliseconds(o.timeout_ms);
+    mg::Mg400Client client(o.endpoint, timeouts);
+    const long long mode = client.robot_mode();
+    const auto pose = client.get_pose();
+
+    // Listen to the feedback stream: packet rate and the newest packet.
+    const auto start = std::chrono::steady_clock::now();
+    std::uint64_t first_sequence = 0;
+    std::optional<mg::FeedbackSample> newest;
+    while (std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.listen_s)) {
+      if (const std::string why = client.feedback_error(); !why.empty()) return report_failure(why);
+      newest = client.latest_feedback();
+      if (newest && first_sequence == 0) first_sequence = newest->sequence;
+      std::this_thread::sleep_for(5ms);
+    }
+    if (!newest) return report_failure(fmt::format("no feedback packet within {:.1f} s", o.listen_s));
+    const double rate_hz = static_cast<double>(newest->sequence - first_sequence) / o.listen_s;
+    const mg::FeedbackPacket& p = newest->packet;
+    const bool alarm = mode == static_cast<long long>(mg::RobotModeValue::kError) || p.error;
+
+    if (o.json) {
+      out["ok"] = !alarm;
+      out["robot_mode"] = mode;
+      out["robot_mode_name"] = mg::robot_mode_name(mode);
+      out["pose_mm_deg"] = pose;
+      out["feedback"] = {{"rate_hz", rate_hz},
+                         {"robot_mode", p.robot_mode},
+                         {"tool_actual_mm_deg", p.tool_actual},
+                         {"enabled", p.enabled},
+                         {"running", p.running},
+                         {"error", p.error},
+                         {"speed_scaling", p.speed_scaling}};
+      fmt::print("{}\n", out.dump());
+    } else {
+      fmt::print("MG400 at {} (dashboard {}, motion {}, feedback {})\n", o.endpoint.host, o.endpoint.dashboard_port,
+                 o.endpoint.motion_port, o.endpoint.feedback_port);
+      fmt::print("  mode      {}\n", mg::robot_mode_name(mode));
+      fmt::print("  pose      x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg (GetPose)\n", pose[0], pose[1], pose[2],
+                 pose[3]);
+      fmt::print("  feedback  {:.0f} packets/s, test value ok, mode {}, enabled {}, running {}, error {}\n", rate_hz,
+                 p.robot_mode, p.enabled ? "yes" : "no", p.running ? "yes" : "no", p.error ? "YES" : "no");
+      fmt::print("            tool x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg\n", p.tool_actual[0], p.tool_actual[1],
+                 p.tool_actual[2], p.tool_actual[3]);
+      if (alarm) fmt::print("  ALARM: clear its cause, then ClearError (DobotStudio or `c2f run ... --clear-error`)\n");
+    }
+    return alarm ? kExitTaskFailed : kExitSuccess;
+  } catch (const std::exception& e) {
+    return report_failure(e.what());
+  }
+}
+
+}  // namespace
+
+void add_robot_command(CLI::App& app, CommandContext& context) {
+  CLI::App* robot = app.add_subcommand("robot", "Talk to the real robot (Dobot MG400)");
+  robot->require_subcommand(1);
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* check = robot->add_subcommand("check", "Connect, read the mode, pose and feedback; move nothing");
+  check->add_option("--ip", o->endpoint.host, "Controller address (LAN1 default 192.168.1.6)")->required();
+  check->add_option("--dashboard-port", o->endpoint.dashboard_port, "Dashboard port")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  check->add_option("--motion-port", o->endpoint.motion_port, "Motion port")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  check->add_option("--feedback-port", o->endpoint.feedback_port, "Real-time feedback port (8 ms packets)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  check->add_option("--timeout-ms", o->timeout_ms, "Connect / reply timeout")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 60000));
+  check->add_option("--listen-s", o->listen_s, "How long to listen to the feedback stream")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 60.0));
+  check->add_flag("--json", o->json, "Machine-readable output");
+  check->callback([o, &context] { context.exit_code = run_check(*o); });
+}
+
+}  // namespace c2f::app

@@ -1,0 +1,406 @@
+#include "app/mg400_backend.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "app/executor.hpp"
+#include "bt/console_logger.hpp"
+#include "bt/factory.hpp"
+#include "bt/load_error.hpp"
+#include "db/bt_observer.hpp"
+#include "db/database.hpp"
+#include "db/trial_logger.hpp"
+#include "geometry/angles.hpp"
+#include "geometry/units.hpp"
+#include "nodes/register_skills.hpp"
+#include "robot/camera/aruco_tracker.hpp"
+#include "robot/camera/eye_in_hand_camera.hpp"
+#include "robot/camera/tactip_sensor.hpp"
+#include "robot/mg400/mg400_robot.hpp"
+
+namespace c2f::app {
+namespace {
+
+using geometry::deg_to_rad;
+using geometry::m_to_mm;
+using geometry::mm_to_m;
+using geometry::rad_to_deg;
+namespace mg = robot::mg400;
+namespace cam = robot::camera;
+
+/// Thrown between ticks when the robot reports a fault: the executor halts the tree.
+struct RobotFault {
+  std::string reason;
+};
+
+db::PlanarPoseMm to_mm(const geometry::Pose2& p) { return {m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad)}; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Skill events and pushing samples to the database. On the real cell there is no ground
+/// truth per sample: the sample's object pose is the skills' own estimate.
+class Mg400Recorder final : public nodes::SkillEventSink {
+ public:
+  explicit Mg400Recorder(db::TrialLogger* logger) : logger_(logger) {}
+
+  void on_skill_event(const nodes::SkillEventRecord& e) override {
+    if (e.kind == "start") {
+      starts_[e.node_path] = e.time_s;
+      return;
+    }
+    if (logger_ == nullptr) return;
+    db::SkillEvent row;
+    row.path = e.node_path;
+    row.skill = e.skill;
+    if (e.skill == "PushStage1") row.stage = 1;
+    if (e.skill == "PushStage2") row.stage = 2;
+    if (e.skill == "PushStage3") row.stage = 3;
+    row.start_time_s = starts_.count(e.node_path) ? starts_[e.node_path] : e.time_s;
+    row.end_time_s = e.time_s;
+    row.result = e.kind;
+    row.details = e.details;
+    logger_->log_skill_event(row);
+  }
+
+  void on_localisation(const nodes::LocalisationRecord& l) override {
+    if (logger_ == nullptr) return;
+    db::Localisation row;
+    row.time_s = l.time_s;
+    row.kind = l.kind == "check" ? "relocalise" : l.kind;
+    row.estimate_x_mm = m_to_mm(l.estimate.x_m);
+    row.estimate_y_mm = m_to_mm(l.estimate.y_m);
+    row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
+    logger_->log_localisation(row);
+  }
+
+  void on_push_sample(const nodes::PushSampleRecord& s) override {
+    ++pushes_;
+    if (logger_ == nullptr) return;
+    db::Sample row;
+    row.time_s = s.time_s;
+    row.ee_x_mm = m_to_mm(s.end_effector.x_m);
+    row.ee_y_mm = m_to_mm(s.end_effector.y_m);
+    row.ee_z_mm = m_to_mm(s.end_effector.z_m);
+    row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
+    row.object = to_mm(s.object_estimate);
+    row.stage = s.stage;
+    row.contact_depth_mm = m_to_mm(s.contact_depth_m);
+    row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
+    logger_->log_sample(row);
+  }
+
+  std::int64_t pushes() const { return pushes_; }
+
+ private:
+  db::TrialLogger* logger_;
+  std::map<std::string, double> starts_;
+  std::int64_t pushes_ = 0;
+};
+
+cv::Rect parse_crop(const std::string& text) {
+  cv::Rect r;
+  char c1 = 0, c2 = 0, c3 = 0;
+  std::istringstream in(text);
+  if (!(in >> r.x >> c1 >> r.y >> c2 >> r.width >> c3 >> r.height) || c1 != ',' || c2 != ',' || c3 != ',' ||
+      !(in >> std::ws).eof() || r.x < 0 || r.y < 0 || r.width <= 0 || r.height <= 0) {
+    throw SimBadInput{fmt::format("--tactile-crop '{}': expected x,y,w,h in pixels (w, h > 0)", text)};
+  }
+  return r;
+}
+
+/// The ground-truth tracker, if configured: one marker pose per call, nullopt if not seen.
+class GroundTruth {
+ public:
+  GroundTruth(const Mg400RunOptions& o) : marker_id_(o.marker_id) {
+    if (o.tracker_camera.empty() != o.tracker_calibration.empty()) {
+      throw SimBadInput{"--tracker-camera and --tracker-calibration go together"};
+    }
+    if (o.tracker_camera.empty()) return;
+    try {
+      tracker_.emplace(cam::load_camera_file(o.tracker_calibration, "T_table_camera"), cv::aruco::DICT_4X4_50);
+      source_.emplace(o.tracker_camera);
+    } catch (const std::exception& e) {
+      throw SimBadInput{e.what()};
+    }
+    tracker_->set_default_top_height(mm_to_m(o.marker_top_mm));
+  }
+  bool enabled() const { return tracker_.has_value(); }
+  std::optional<geometry::Pose2> pose() {
+    if (!tracker_) return std::nullopt;
+    const auto found = tracker_->detect(source_->read());
+    const auto it = found.find(marker_id_);
+    if (it == found.end()) return std::nullopt;
+    return it->second.pose;
+  }
+
+ private:
+  int marker_id_;
+  std::optional<cam::ArucoTracker> tracker_;
+  std::optional<cam::VideoSource> source_;
+};
+
+}  // namespace
+
+void add_mg400_options(CLI::App& cmd, Mg400RunOptions& o) {
+  cmd.add_option("--ip", o.endpoint.host, "MG400 controller address (mg400 backend)")->capture_default_str();
+  cmd.add_option("--dashboard-port", o.endpoint.dashboard_port, "MG400 dashboard port (mg400)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  cmd.add_option("--motion-port", o.endpoint.motion_port, "MG400 motion port (mg400)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  cmd.add_option("--feedback-port", o.endpoint.feedback_port, "MG400 feedback port (mg400)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
+  cmd.add_option("--camera", o.camera, "Eye-in-hand camera: index, device or video file (mg400)");
+  cmd.add_option("--calibration", o.calibration, "Eye-in-hand camera calibration, OpenCV YAML (mg400)");
+  cmd.add_option("--tactile", o.tactile, "TacTip camera: index, device or video file (mg400)");
+  cmd.add_option("--tactile-model", o.tactile_model, "Real-to-sim tactile model for OpenCV dnn (mg400)");
+  cmd.add_option("--tactile-crop", o.tactile_crop, "TacTip crop x,y,w,h in pixels (mg400)");
+  cmd.add_option("--tactile-size", o.tactile_size_px, "TacTip model input size in pixels (mg400)")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1024));
+  cmd.add_option("--tracker-camera", o.tracker_camera, "Fixed ArUco ground-truth camera (mg400)");
+  cmd.add_option("--tracker-calibration", o.tracker_calibration, "Its calibration with T_table_camera (mg400)");
+  cmd.add_option("--marker-id", o.marker_id, "ArUco id (DICT_4X4_50) on the object's top (mg400)")
+      ->capture_default_str();
+  cmd.add_option("--marker-top-mm", o.marker_top_mm, "Height of the marker above the table (mg400)")
+      ->capture_default_str();
+  cmd.add_option("--symmetry-deg", o.symmetry_deg, "Object symmetry for the angle error, 0 = none (mg400)")
+      ->capture_default_str();
+  cmd.add_option("--table-z-mm", o.table_z_mm, "Table surface height in the robot base frame (mg400)")
+      ->capture_default_str();
+  cmd.add_option("--max-speed-mm-s", o.max_speed_mm_s, "Linear speed limit (mg400)")->capture_default_str();
+  cmd.add_option("--full-speed-mm-s", o.full_speed_mm_s, "Measured linear speed at SpeedL=100 (mg400)")
+      ->capture_default_str();
+  cmd.add_option("--speed-factor", o.speed_factor, "Global SpeedFactor 1..100 (mg400)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  cmd.add_flag("--clear-error", o.clear_error, "Send ClearError before enabling (mg400)");
+}
+
+int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptions& dbo) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (o.endpoint.host.empty()) throw SimBadInput{"--backend mg400 needs --ip ADDRESS"};
+  if (!(o.max_speed_mm_s > 0) || !(o.full_speed_mm_s > 0)) {
+    throw SimBadInput{"--max-speed-mm-s and --full-speed-mm-s must be > 0"};
+  }
+  if (!o.camera.empty() && o.calibration.empty()) throw SimBadInput{"--camera needs --calibration FILE"};
+
+  // Sensors first: a bad file is bad input, reported before anything moves.
+  std::unique_ptr<cam::EyeInHandCamera> camera;
+  std::unique_ptr<cam::TactipSensor> tactile;
+  try {
+    if (!o.camera.empty()) camera = std::make_unique<cam::EyeInHandCamera>(o.camera, o.calibration);
+    if (!o.tactile.empty()) {
+      cam::TactipPreprocess pre;
+      if (!o.tactile_crop.empty()) pre.crop_px = parse_crop(o.tactile_crop);
+      pre.output_size_px = o.tactile_size_px;
+      std::unique_ptr<cam::RealToSimModel> model;
+      if (!o.tactile_model.empty()) model = std::make_unique<cam::RealToSimModel>(o.tactile_model);
+      tactile = std::make_unique<cam::TactipSensor>(std::make_unique<cam::VideoSource>(o.tactile), pre,
+                                                    std::move(model), robot::TactileCalibration{});
+    }
+  } catch (const cam::SensorError& e) {
+    throw SimBadInput{e.what()};
+  } catch (const cam::CalibrationError& e) {
+    throw SimBadInput{e.what()};
+  }
+  GroundTruth truth(o);
+
+  mg::Mg400Config config;
+  config.endpoint = o.endpoint;
+  config.table_z_in_base_m = mm_to_m(o.table_z_mm);
+  config.limits.max_linear_speed_m_s = mm_to_m(o.max_speed_mm_s);
+  config.full_scale_linear_speed_m_s = mm_to_m(o.full_speed_mm_s);
+  config.speed_factor_percent = o.speed_factor;
+  config.clear_error_on_start = o.clear_error;
+  std::unique_ptr<mg::Mg400Robot> robot;
+  try {
+    robot = std::make_unique<mg::Mg400Robot>(config, std::move(camera), std::move(tactile));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "MG400 at {}: {}\n", o.endpoint.host, e.what());
+    return kExitTaskFailed;
+  }
+
+  std::optional<db::Database> database;
+  std::unique_ptr<db::TrialLogger> logger;
+  if (!dbo.no_db) {
+    try {
+      database.emplace(db::Database::open(dbo.db_file, db::OpenMode::kReadWrite));
+      db::RunInfo run;
+      run.command = req.command_line;
+      run.tree_file = req.tree_file;
+      run.tree_xml = read_text(req.tree_file);
+      run.backend = "mg400";
+      logger = std::make_unique<db::TrialLogger>(*database, run);
+    } catch (const std::exception& e) {
+      throw SimBadInput{fmt::format("--db {}: {}", dbo.db_file, e.what())};
+    }
+  }
+
+  auto context = std::make_shared<nodes::SkillContext>();
+  context->robot = robot.get();
+  context->models_dir = find_data_file("models");
+  context->workspace.radius_min_m = config.limits.radius_min_m;
+  context->workspace.radius_max_m = config.limits.radius_max_m;
+  Mg400Recorder recorder(logger.get());
+  context->events = &recorder;
+
+  auto clock = std::make_shared<bt::ManualClock>(robot->now_s());
+  bt::Factory factory;
+  factory.set_clock(clock);
+  nodes::register_skills(factory, context);
+  bt::Tree tree = [&] {
+    try {
+      return factory.create_tree_from_file(req.tree_file);
+    } catch (const bt::LoadError& e) {
+      throw SimBadInput{e.what()};
+    }
+  }();
+  for (const auto& [k, v] : req.sets) {
+    try {
+      tree.root_blackboard()->set_from_string(k, v);
+    } catch (const std::exception& e) {
+      throw SimBadInput{fmt::format("--set {}={}: {}", k, v, e.what())};
+    }
+  }
+  std::optional<geometry::Pose2> target;
+  if (tree.root_blackboard()->get_entry("target")) {
+    try {
+      target = tree.root_blackboard()->get<geometry::Pose2>("target");
+    } catch (const std::exception&) {
+    }
+  }
+
+  std::shared_ptr<db::BtTransitionLogger> observer;
+  if (logger) {
+    observer = std::make_shared<db::BtTransitionLogger>(*logger);
+    tree.add_observer(observer);
+    db::TrialInfo info;
+    info.method = dbo.method;
+    info.object = "real";
+    if (auto p = truth.pose()) info.initial = to_mm(*p);
+    if (target) info.target = to_mm(*target);
+    logger->begin_trial(info);
+  }
+  if (req.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(req.json ? stderr : stdout));
+
+  ExecutorOptions options;
+  options.tick_period_s = req.tick_period_s;
+  options.max_ticks = req.max_ticks > 0 ? req.max_ticks : static_cast<std::int64_t>(600.0 / req.tick_period_s);
+  Executor executor(tree, clock, options);
+  auto next_tick = std::chrono::steady_clock::now();
+  executor.set_between_ticks([&](double period_s) {
+    // Wall-clock pacing; the fault check runs every 2 ms while waiting, so a fault halts the
+    // tree (and its skills stop the arm) within one tick period at most.
+    next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s));
+    do {
+      if (std::string f = robot->fault(); !f.empty()) throw RobotFault{std::move(f)};
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    } while (std::chrono::steady_clock::now() < next_tick);
+  });
+
+  ExecutionResult result;
+  std::string reason;
+  bool faulted = false;
+  try {
+    result = executor.run();
+  } catch (const RobotFault& f) {
+    faulted = true;
+    reason = "fault: " + f.reason;
+    result.status = bt::NodeStatus::kFailure;
+  } catch (const std::exception& e) {
+    reason = fmt::format("{}: error while ticking: {}", req.tree_file, e.what());
+    result.status = bt::NodeStatus::kFailure;
+  }
+  if (!faulted && !robot->fault().empty()) {
+    faulted = true;
+    reason = "fault: " + robot->fault();
+  }
+  if (reason.empty() && result.status != bt::NodeStatus::kSuccess) {
+    reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : context->last_failure;
+    if (reason.empty()) reason = "the tree returned FAILURE";
+  }
+  const bool success = result.status == bt::NodeStatus::kSuccess && reason.empty();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const geometry::Pose4 ee = robot->end_effector_pose();
+  std::optional<geometry::Pose2> final_pose;
+  try {
+    final_pose = truth.pose();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "warning: ground-truth camera: {}\n", e.what());
+  }
+  robot->shutdown();
+
+  db::TrialResult r;
+  if (final_pose) {
+    r.final_pose = to_mm(*final_pose);
+    if (target) {
+      r.error_x_mm = m_to_mm(final_pose->x_m - target->x_m);
+      r.error_y_mm = m_to_mm(final_pose->y_m - target->y_m);
+      if (o.symmetry_deg > 0) {
+        if (auto e = geometry::symmetric_angle_error(final_pose->theta_rad, target->theta_rad,
+                                                     deg_to_rad(o.symmetry_deg))) {
+          r.error_theta_deg = rad_to_deg(*e);
+        }
+      }
+    }
+  }
+  r.status = success ? db::TrialStatus::kSuccess : (faulted ? db::TrialStatus::kFault : db::TrialStatus::kFailure);
+  r.reason = reason;
+  r.sim_time_s = clock->now_s();
+  r.wall_time_s = wall_s;
+  r.ticks = result.ticks;
+  r.pushes = recorder.pushes();
+  if (logger) {
+    try {
+      logger->end_trial(r);
+      logger->finish_run(success ? db::RunStatus::kFinished : db::RunStatus::kFailed);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "warning: --db {}: {}\n", dbo.db_file, e.what());
+    }
+  }
+
+  if (req.json) {
+    nlohmann::ordered_json out;
+    out["status"] = success ? "SUCCESS" : "FAILURE";
+    out["trial_status"] = db::to_string(r.status);
+    out["ticks"] = result.ticks;
+    out["wall_time_s"] = wall_s;
+    out["end_effector_mm_deg"] = {m_to_mm(ee.x_m), m_to_mm(ee.y_m), m_to_mm(ee.z_m), rad_to_deg(ee.r_rad)};
+    out["final_pose"] = final_pose ? nlohmann::ordered_json({m_to_mm(final_pose->x_m), m_to_mm(final_pose->y_m),
+                                                             rad_to_deg(final_pose->theta_rad)})
+                                   : nlohmann::ordered_json(nullptr);
+    out["reason"] = success ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(reason);
+    fmt::print("{}\n", out.dump());
+  } else {
+    fmt::print("{} after {} ticks ({:.2f} s wall){}\n", success ? "SUCCESS" : "FAILURE", result.ticks, wall_s,
+               faulted ? ": FAULT" : "");
+    if (!success) fmt::print("reason: {}\n", reason);
+    fmt::print("  end effector at ({:.1f}, {:.1f}, {:.1f}) mm, r {:.1f} deg\n", m_to_mm(ee.x_m), m_to_mm(ee.y_m),
+               m_to_mm(ee.z_m), rad_to_deg(ee.r_rad));
+    if (final_pose) {
+      fmt::print("  object (marker {}) at ({:.1f}, {:.1f}) mm {:.1f} deg\n", o.marker_id, m_to_mm(final_pose->x_m),
+                 m_to_mm(final_pose->y_m), rad_to_deg(final_pose->theta_rad));
+    }
+    if (logger) fmt::print("logged to {} (run {})\n", dbo.db_file, logger->run_id());
+  }
+  return success ? kExitSuccess : kExitTaskFailed;
+}
+
+}  // namespace c2f::app
