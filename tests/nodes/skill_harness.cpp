@@ -22,7 +22,7 @@ SkillHarness::SkillHarness(const std::string& scene_relative, const geometry::Po
 void SkillHarness::load(const std::string& body) {
   const std::string xml = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\">" + body +
                           "</BehaviorTree></root>";
-  tree_ = std::make_unique<bt::Tree>(factory_->create_tree_from_text(xml, "<test>"));
+  tree_ = std::make_unique<bt::Tree>(factory_->create_tree_from_text(xml, "<test>", root_));
 }
 
 bt::NodeStatus SkillHarness::tick() {

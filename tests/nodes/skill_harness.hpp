@@ -30,10 +30,10 @@ class SkillHarness {
   bt::Tree& tree() { return *tree_; }
   SkillContext& context() { return *context_; }
   geometry::Pose2 object_pose() const { return robot_->world().object_pose(0); }
-  void set(const std::string& key, const std::string& value) { tree_->root_blackboard()->set_from_string(key, value); }
+  void set(const std::string& key, const std::string& value) { root_->set_from_string(key, value); }
   template <class T>
   T get(const std::string& key) {
-    return *tree_->root_blackboard()->get<T>(key);
+    return *root_->get<T>(key);
   }
   int ticks() const { return ticks_; }
 
@@ -42,6 +42,7 @@ class SkillHarness {
   std::shared_ptr<SkillContext> context_;
   std::shared_ptr<bt::ManualClock> clock_;
   std::unique_ptr<bt::Factory> factory_;
+  bt::Blackboard::Ptr root_ = bt::Blackboard::create();
   std::unique_ptr<bt::Tree> tree_;
   int ticks_ = 0;
 };
