@@ -211,13 +211,16 @@ CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spe
                              const perception::CoarseModel& f, const perception::CoarseModel& g,
                              const perception::CoarseReachParams& params, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  const geometry::Pose2 pose = random_object_pose(rng);
+  // Evaluation keeps the object 70 mm inside the arm's reach limits (radius 170-440 mm), so the
+  // region D around it, and f's first steps, stay in the workspace.
+  std::uniform_real_distribution<double> px(0.25, 0.35), py(-0.08, 0.08), pth(-kPi, kPi);
+  const geometry::Pose2 pose{px(rng), py(rng), pth(rng)};
   sim::SimRobot robot(scene, {sim::PlacedObject{spec.name, spec, pose}}, seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), z(0.22, 0.30), yaw(-kPi, kPi);
   CoarseTrial trial;
   geometry::Pose4 start;
   for (int attempt = 0;; ++attempt) {
-    start = {pose.x_m + 0.06 * unit(rng), pose.y_m + 0.06 * unit(rng), z(rng), yaw(rng)};
+    start = {pose.x_m + 0.05 * unit(rng), pose.y_m + 0.05 * unit(rng), z(rng), yaw(rng)};
     if (robot.reset_end_effector(start)) break;
     if (attempt > 100) {
       trial.reason = "no start pose inside the workspace";

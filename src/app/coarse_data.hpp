@@ -70,7 +70,8 @@ struct CoarseTrial {
   double bottleneck_err_mm = 0;
 };
 
-/// Places `spec` at a random pose, starts the arm at a random pose in region D above it, and
+/// Places `spec` at a random pose (x 250-350 mm, |y| <= 80 mm, any yaw), starts the arm at a
+/// random pose in region D above it (±50 mm, 220-300 mm high, any r), and
 /// runs CoarseReachPlanner on the simulated robot (moves in simulation time).
 CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spec,
                              const perception::CoarseModel& f, const perception::CoarseModel& g,
