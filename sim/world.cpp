@@ -64,6 +64,8 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
       flange_(scene.arm.home) {
   ensure_ode_initialised();
   world_ = dWorldCreate();
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0, 0, -9.81);
   dWorldSetERP(world_, 0.2);
   dWorldSetCFM(world_, 1e-6);
@@ -118,6 +120,7 @@ World::~World() {
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);  // destroys the geoms it holds
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
 }
 
 void World::add_object(const PlacedObject& placed, int index) {

@@ -107,6 +107,9 @@ class World {
   geometry::Pose4 flange_;
 
   dWorldID world_ = nullptr;
+  /// This world's own stepping implementation: ODE's default one is shared by every world of
+  /// the process, so worlds stepped on different threads (c2f experiment --jobs) would race.
+  dThreadingImplementationID threading_ = nullptr;
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   dBodyID sensor_body_ = nullptr;
