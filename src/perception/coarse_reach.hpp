@@ -33,7 +33,7 @@ struct CoarseReachParams {
   double switch_dxy_m = 0.02;
   /// Fraction of f's predicted move taken per step, and the longest step.
   double f_gain = 0.8;
-  double max_step_m = 0.10;
+  double max_step_m = 0.06;
   /// g has converged when its predicted move is below these.
   double converged_xy_m = 0.0015;
   double converged_theta_rad = 0.05;
