@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -140,14 +141,16 @@ std::unique_ptr<db::TrialLogger> open_run(db::Database& database, const Experime
   return std::make_unique<db::TrialLogger>(database, run);
 }
 
-/// "PushStage3: contact lost ×2; ..." for the run's trials that did not succeed.
+/// The run's trials that did not succeed, counted by method, object and reason (numbers in the
+/// reason shown as "#", so near-identical reasons group).
 std::string failure_summary(db::Database& database, std::int64_t run_id) {
   std::map<std::string, int> reasons;
   int n = 0;
   for (const db::TrialRow& t : db::list_trials(database, run_filter(run_id))) {
     if (t.result.status == db::TrialStatus::kSuccess) continue;
     ++n;
-    ++reasons[fmt::format("{} {}: {}", t.info.method, t.info.object, t.result.reason)];
+    static const std::regex number("-?[0-9]+(\\.[0-9]+)?");
+    ++reasons[fmt::format("{} {}: {}", t.info.method, t.info.object, std::regex_replace(t.result.reason, number, "#"))];
   }
   if (n == 0) return {};
   std::string text = fmt::format("not successful: {} trial(s)\n", n);
