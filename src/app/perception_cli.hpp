@@ -3,6 +3,7 @@
 // reporting with the bad-input exit code, and the dataset files.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <functional>
 #include <opencv2/core.hpp>
 #include <sstream>
@@ -67,6 +68,10 @@ inline std::vector<sim::ObjectSpec> select_objects(const sim::Catalogue& catalog
 
 /// Opens a dataset file written by `c2f collect`; throws UsageError naming it otherwise.
 inline cv::FileStorage open_dataset(const std::string& path, const std::string& kind) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw UsageError(fmt::format("{}: dataset not found (make it with `c2f collect {}`)", path, kind));
+  }
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
