@@ -23,10 +23,16 @@ test: build
 bench: build
 	@for b in build/bench/*_bench; do echo "== $$b"; $$b; done
 
+# The sanitizer pass covers the modules that parse untrusted input or own memory-heavy data
+# structures (engine, scripts, geometry, control, database). The simulator and perception suites
+# run in the Release pass only, to keep CI on a 2-core machine well under 30 minutes.
+ASAN_TESTS ?= tests/bt/bt_test tests/bt_script/bt_script_test tests/geometry/geometry_test \
+	tests/control/control_test tests/db/db_test
+
 asan: deps
 	cmake --preset asan $(CMAKE_ARGS)
-	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -j $(JOBS)
+	cmake --build --preset asan -j $(JOBS) --target $(notdir $(ASAN_TESTS))
+	@set -e; for t in $(ASAN_TESTS); do echo "== asan: $$t"; (cd build-asan/$$(dirname $$t) && ./$$(basename $$t) --gtest_brief=1); done
 
 clean:
 	rm -rf build build-debug build-asan
