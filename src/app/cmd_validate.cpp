@@ -8,15 +8,27 @@
 #include "app/node_factory.hpp"
 #include "app/registry.hpp"
 #include "bt/load_error.hpp"
+#include "sim/input_error.hpp"
+#include "sim/scene.hpp"
 
 namespace c2f::app {
 namespace {
 
-/// Documents whose root element is not <root> (scenes, the object catalogue) are checked by
-/// their own loader: this is where sim::validate_file plugs in. Returns the error messages.
+/// Documents whose root element is not <root>: scenes (<Scene>) and the object catalogue
+/// (<Objects>) go to the simulator's loader. Returns the error messages.
 std::vector<std::string> validate_other_document(const std::string& path, const tinyxml2::XMLElement& root) {
-  return {fmt::format("{}:{}: unknown document <{}>: expected a behaviour tree (<root BTCPP_format=\"4\">)", path,
-                      root.GetLineNum(), root.Name())};
+  const std::string_view name = root.Name();
+  if (name == "Scene" || name == "Objects") {
+    try {
+      sim::validate_file(path);
+    } catch (const sim::InputError& e) {
+      return {e.what()};
+    }
+    return {};
+  }
+  return {fmt::format("{}:{}: unknown document <{}>: expected a behaviour tree (<root BTCPP_format=\"4\">), "
+                      "a scene (<Scene>) or an object catalogue (<Objects>)",
+                      path, root.GetLineNum(), root.Name())};
 }
 
 /// The error messages of one file; empty when it loads.
@@ -38,10 +50,10 @@ std::vector<std::string> validate_file(const std::string& path, const bt::Factor
 }  // namespace
 
 void add_validate_command(CLI::App& app, CommandContext& context) {
-  CLI::App* cmd = app.add_subcommand("validate", "Check tree files: exit 0 when all load, else 2 with file:line messages");
+  CLI::App* cmd = app.add_subcommand("validate", "Check tree, scene and catalogue files: exit 0 when all load, else 2 with file:line messages");
   auto files = std::make_shared<std::vector<std::string>>();
   auto quiet = std::make_shared<bool>(false);
-  cmd->add_option("files", *files, "Behaviour-tree XML files")->required();
+  cmd->add_option("files", *files, "Behaviour-tree, scene or catalogue XML files")->required();
   cmd->add_flag("-q,--quiet", *quiet, "Print only errors");
   cmd->callback([files, quiet, &context] {
     const auto factory = make_node_factory();

@@ -10,12 +10,13 @@ namespace c2f::app::testing {
 namespace {
 
 std::string quote(const std::string& s) {
-  std::string q = "'";
+  std::string q(1, '\'');
   for (char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
+    if (c == '\'') q.append("'\\''");
+    else q.push_back(c);
   }
-  return q + "'";
+  q.push_back('\'');
+  return q;
 }
 
 std::string slurp(const std::filesystem::path& p) {
@@ -51,8 +52,13 @@ CommandResult run_c2f(const std::vector<std::string>& args) {
   const auto out = io.path() / "out";
   const auto err = io.path() / "err";
   std::string cmd = quote(C2F_BINARY);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " >" + quote(out.string()) + " 2>" + quote(err.string()) + " </dev/null";
+  for (const auto& a : args) {
+    cmd.push_back(' ');
+    cmd.append(quote(a));
+  }
+  cmd.append(" >").append(quote(out.string()));
+  cmd.append(" 2>").append(quote(err.string()));
+  cmd.append(" </dev/null");
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -9,11 +9,12 @@ namespace {
 TEST(Nodes, TextListsEveryBuiltInWithPorts) {
   const CommandResult r = run_c2f({"nodes"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string out = "\n" + r.out;
   for (const char* id : {"Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback", "Parallel",
                          "ParallelAll", "IfThenElse", "WhileDoElse", "Inverter", "ForceSuccess", "ForceFailure", "Repeat",
                          "RetryUntilSuccessful", "KeepRunningUntilFailure", "Timeout", "Delay", "RunOnce", "SubTree",
                          "AlwaysSuccess", "AlwaysFailure", "SetBlackboard", "Sleep", "Script", "ScriptCondition", "Scripted"}) {
-    EXPECT_NE(r.out.find(std::string("\n") + id + " ("), std::string::npos) << id;
+    EXPECT_NE(out.find(std::string("\n") + id + " ("), std::string::npos) << id;
   }
   for (const char* port : {"num_cycles", "num_attempts", "success_count", "failure_count", "max_failures", "delay_msec",
                            "then_skip", "output_key", "statuses", "code", "msec"}) {

@@ -1,6 +1,10 @@
 // `c2f validate`: every broken-tree kind gives exit 2 and a "file:line: message" on stderr.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "cli_test_util.hpp"
 
 namespace c2f::app::testing {
@@ -86,6 +90,29 @@ TEST(Validate, GoodFilesPassAndErrorsAreCountedPerFile) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind(bad + ":3:", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("Sequence"), std::string::npos) << "did-you-mean suggestion: " << r.err;
+}
+
+TEST(Validate, ScenesAndCataloguesGoToTheSimulatorLoader) {
+  CommandResult r = run_c2f({"validate", std::string(C2F_SOURCE_DIR) + "/sim/objects.xml"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // A broken copy of a shipped scene, beside a copy of the catalogue it refers to.
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "scenes");
+  std::filesystem::copy_file(std::string(C2F_SOURCE_DIR) + "/sim/objects.xml", dir.path() / "objects.xml");
+  const std::string scene = (dir.path() / "scenes" / "scene.xml").string();
+  {
+    std::ifstream in(std::string(C2F_SOURCE_DIR) + "/sim/scenes/push_single.xml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string xml = text.str();
+    const auto at = xml.find("<Scene");
+    ASSERT_NE(at, std::string::npos);
+    xml.insert(xml.find('>', at) + 1, "\n  <Bogus/>");
+    std::ofstream(scene) << xml;
+  }
+  r = run_c2f({"validate", scene});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind(scene + ":", 0), 0u) << r.err;
 }
 
 TEST(Validate, ExampleTreesLoad) {
