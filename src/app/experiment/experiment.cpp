@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -27,6 +28,7 @@
 #include "db/trial_logger.hpp"
 #include "nodes/register_skills.hpp"
 #include "sim/input_error.hpp"
+#include <unistd.h>
 
 namespace c2f::app::experiment {
 namespace {
@@ -222,12 +224,24 @@ int run_experiment(const ExperimentOptions& options) {
   }
 
   const std::string command = canonical_command(o);
+  // --no-db: a scratch database file (SQLite's :memory: cannot use WAL), removed at the end.
+  struct Scratch {
+    std::filesystem::path path;
+    ~Scratch() {
+      if (path.empty()) return;
+      std::error_code ignored;
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
+    }
+  } scratch;
+  if (o.no_db) {
+    scratch.path = std::filesystem::temp_directory_path() / fmt::format("c2f-experiment-{}-{}.db", ::getpid(), o.seed);
+  }
   std::optional<db::Database> database;
   std::unique_ptr<db::TrialLogger> logger;
   bool resumed = false;
   std::set<int> done;
   try {
-    database.emplace(db::Database::open(o.no_db ? ":memory:" : o.db_file, db::OpenMode::kReadWrite));
+    database.emplace(db::Database::open(o.no_db ? scratch.path.string() : o.db_file, db::OpenMode::kReadWrite));
     logger = open_run(*database, o, command, scene, setups, resumed);
     if (resumed) done = logger->completed_trial_indices();
   } catch (const db::DbError& e) {
