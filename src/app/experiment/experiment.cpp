@@ -164,7 +164,7 @@ std::string failure_summary(db::Database& database, std::int64_t run_id) {
 
 ExperimentOptions resolve_defaults(ExperimentOptions o) {
   if (o.objects.empty()) o.objects = kSimulatedSet;
-  if (o.trials == 0) o.trials = o.protocol == Protocol::kCoarse ? 10 : 30;
+  if (o.trials == -1) o.trials = o.protocol == Protocol::kCoarse ? 10 : 30;
   if (o.scene_file.empty()) o.scene_file = find_data_file("sim/scenes/push_single.xml");
   if (o.tree_file.empty()) o.tree_file = find_data_file("trees/push_to_pose.xml");
   if (o.single_tree_file.empty()) o.single_tree_file = find_data_file("trees/single_stage.xml");

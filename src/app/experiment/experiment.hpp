@@ -14,7 +14,7 @@ enum class Protocol { kCoarse, kFine };
 struct ExperimentOptions {
   Protocol protocol = Protocol::kFine;
   std::vector<std::string> objects;  ///< empty: the paper's simulated set
-  int trials = 0;                    ///< per object (and method); 0: 10 (coarse) or 30 (fine)
+  int trials = -1;                   ///< per object (and method); -1: 10 (coarse) or 30 (fine)
   std::vector<std::string> methods{"single", "multi"};  ///< fine only
   std::uint64_t seed = 1;
   int jobs = 1;
