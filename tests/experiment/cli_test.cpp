@@ -35,9 +35,17 @@ std::string quote(const std::string& s) {
 
 Result run_c2f(const std::vector<std::string>& args, const fs::path& dir) {
   const fs::path err_file = dir / "stderr.txt";
-  std::string command = std::string("cd ") + quote(dir.string()) + " && " + quote(C2F_BINARY);
-  for (const std::string& a : args) command += " " + quote(a);
-  command += " 2>" + quote(err_file.string());
+  // Appended piecewise: GCC 12 reports a false -Wrestrict for `" " + std::string` chains.
+  std::string command = "cd ";
+  command += quote(dir.string());
+  command += " && ";
+  command += quote(C2F_BINARY);
+  for (const std::string& a : args) {
+    command += ' ';
+    command += quote(a);
+  }
+  command += " 2>";
+  command += quote(err_file.string());
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
