@@ -187,6 +187,9 @@ TEST(ParallelRunner, AnErrorStopsTheRunAndPropagates) {
   const auto run = [&](const TrialSpec& spec) {
     ++started;
     if (spec.index == 5) throw std::runtime_error("trial 5 broke");
+    // Later trials take a little while, as real ones do, so the workers see the stop flag
+    // before they could have drained the whole plan.
+    if (spec.index > 5) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     return TrialOutcome{};
   };
   EXPECT_THROW(run_trials(plan, 3, run, [&](const TrialSpec&, TrialOutcome&&) { ++delivered; }), std::runtime_error);
