@@ -28,8 +28,8 @@ bt::NodeStatus InitialPushPose::start() {
   params.safe_height_m = std::max(0.15, size.height_m + 0.1);
   params.dome_radius_m = calib.dome_radius_m;
   params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
-  const control::PushPlan plan = control::plan_initial_push(robot().end_effector_pose(), object,
-                                                            {size.length_m, size.width_m}, target.position(), params);
+  const control::PushPlan plan = control::plan_initial_push(robot().end_effector_pose(), object, footprint(size),
+                                                            target.position(), params);
   approach_ = FaceApproach(plan, {});
   return running();
 }

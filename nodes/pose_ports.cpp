@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <vector>
 
 #include "geometry/units.hpp"
@@ -53,15 +54,24 @@ std::string StringConverter<geometry::Pose4>::to_string(const geometry::Pose4& p
 }
 
 nodes::ObjectSize StringConverter<nodes::ObjectSize>::parse(std::string_view text) {
-  const auto v = numbers(text, 3, "length_mm;width_mm;height_mm");
-  for (double x : v) {
-    if (!(x > 0)) throw ConversionError(fmt::format("object size '{}': every extent must be > 0 mm", text));
+  const bool with_faces = split_semicolons(text).size() == 4;
+  const auto v = numbers(text, with_faces ? 4 : 3, with_faces ? "length_mm;width_mm;height_mm;faces" : "length_mm;width_mm;height_mm");
+  for (int i = 0; i < 3; ++i) {
+    if (!(v[i] > 0)) throw ConversionError(fmt::format("object size '{}': every extent must be > 0 mm", text));
   }
-  return {mm_to_m(v[0]), mm_to_m(v[1]), mm_to_m(v[2])};
+  nodes::ObjectSize size{mm_to_m(v[0]), mm_to_m(v[1]), mm_to_m(v[2])};
+  if (with_faces) {
+    if (v[3] != std::floor(v[3]) || v[3] == 1 || v[3] == 2 || v[3] < 0 || v[3] > 64) {
+      throw ConversionError(fmt::format("object size '{}': faces must be 0 (round) or a whole number 3..64", text));
+    }
+    size.faces = static_cast<int>(v[3]);
+  }
+  return size;
 }
 
 std::string StringConverter<nodes::ObjectSize>::to_string(const nodes::ObjectSize& s) {
-  return num(m_to_mm(s.length_m)) + ";" + num(m_to_mm(s.width_m)) + ";" + num(m_to_mm(s.height_m));
+  return num(m_to_mm(s.length_m)) + ";" + num(m_to_mm(s.width_m)) + ";" + num(m_to_mm(s.height_m)) + ";" +
+         std::to_string(s.faces);
 }
 
 }  // namespace c2f::bt

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "control/object_centre.hpp"
+#include "control/push_face.hpp"
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 
 namespace c2f::nodes {
@@ -30,10 +32,9 @@ bt::PortsList PushSkill::common_ports() {
 
 double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
                           double push_direction_rad) {
-  if (size.length_m <= 1.2 * size.width_m || !object_pose) return size.width_m / 2;
-  const double c = std::abs(std::cos(push_direction_rad - object_pose->theta_rad));
-  const double s = std::abs(std::sin(push_direction_rad - object_pose->theta_rad));
-  return c >= s ? size.length_m / 2 : size.width_m / 2;
+  // Without a pose, assume the narrow side (a rectangle's width) is across the push.
+  const geometry::Pose2 pose = object_pose.value_or(geometry::Pose2{0, 0, push_direction_rad + geometry::kPi / 2});
+  return control::choose_push_face(pose, footprint(size), push_direction_rad).half_extent_m;
 }
 
 geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m) {
@@ -65,7 +66,7 @@ control::PushPlan PushSkill::plan_for(const geometry::Pose2& object, double dire
   params.safe_height_m = std::max(0.15, size_.height_m + 0.1);
   params.dome_radius_m = calib.dome_radius_m;
   params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
-  return control::plan_push(robot().end_effector_pose(), object, {size_.length_m, size_.width_m}, direction_rad, params);
+  return control::plan_push(robot().end_effector_pose(), object, footprint(size_), direction_rad, params);
 }
 
 bt::NodeStatus PushSkill::start() {

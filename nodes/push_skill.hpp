@@ -64,13 +64,13 @@ class PushSkill : public SkillNode {
   Eigen::Vector2d last_centre_ = Eigen::Vector2d::Zero();
 };
 
-/// Half the object's size across the face being pushed: for near-square footprints (boxes with
-/// equal sides, regular polygons, whose minimum-area rectangle's short side spans two flats) the
-/// apothem, half the width; for elongated ones the half extent along `push_direction_rad`.
 /// The point `short_m` before `target` along its orientation line, on the side of `p_object`
 /// (where the object comes from): stages 1 and 2 aim there, leaving the last stretch to stage 3.
 geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m);
 
+/// Distance from the object's centre to the face pushed along `push_direction_rad`
+/// (control::choose_push_face on the object's footprint); without a pose, a rectangle is
+/// assumed to show its width across the push.
 double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
                           double push_direction_rad);
 

@@ -32,7 +32,7 @@ std::string PushStage2::begin() {
   previous_distance_m_.reset();
   if (const auto estimate = try_get_input<geometry::Pose2>("start_estimate")) {
     const double heading = robot().end_effector_pose().r_rad;
-    direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_);
+    direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_, size_.faces);
     const double turn = std::abs(geometry::wrap_angle(*direction_rad_ - heading));
     if (turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
       // The estimate's orientation is the heading it was pushed with: its faces are square to it.
@@ -51,14 +51,14 @@ std::string PushStage2::begin() {
 
 bool PushStage2::done(const Eigen::Vector2d& c, const PushReading&) {
   const double d = control::signed_distance_to_target_line(c, target_);
-  if (!direction_rad_) direction_rad_ = control::stage2_push_direction_rad(c, target_);
+  if (!direction_rad_) direction_rad_ = control::stage2_push_direction_rad(c, target_, size_.faces);
   const bool finished = control::stage2_done(previous_distance_m_.value_or(d), d, tolerance_m_);
   previous_distance_m_ = d;
   return finished;
 }
 
 double PushStage2::bearing(const Eigen::Vector2d& c, const PushReading& r) {
-  if (!direction_rad_) direction_rad_ = control::stage2_push_direction_rad(c, target_);
+  if (!direction_rad_) direction_rad_ = control::stage2_push_direction_rad(c, target_, size_.faces);
   return control::bearing_of_direction_rad(r.X_TableSensor, *direction_rad_);
 }
 

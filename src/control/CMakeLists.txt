@@ -5,6 +5,7 @@ add_library(c2f_control
   sensor_move.cpp
   termination.cpp
   object_centre.cpp
-  push_face.cpp)
+  push_face.cpp
+  footprint.cpp)
 target_include_directories(c2f_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(c2f_control PUBLIC c2f_geometry)

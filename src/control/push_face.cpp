@@ -19,35 +19,39 @@ double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
   return d.y() >= 0 ? kPi / 2 : -kPi / 2;
 }
 
-PushFace choose_push_face(const geometry::Pose2& object, const Eigen::Vector2d& size_m,
+PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint,
                           double push_direction_rad) {
-  if (!(size_m.x() > 0) || !(size_m.y() > 0)) {
-    throw std::invalid_argument("choose_push_face: object size must be positive");
+  if (!is_valid(footprint)) {
+    throw std::invalid_argument("choose_push_face: footprint sizes must be positive, faces 0 or >= 3");
   }
-  const Eigen::Vector2d push{std::cos(push_direction_rad), std::sin(push_direction_rad)};
   PushFace best;
-  double best_score = -2;
-  for (int k = 0; k < 4; ++k) {
-    const double normal_rad = geometry::wrap_angle(object.theta_rad + k * kPi / 2);
-    const Eigen::Vector2d normal{std::cos(normal_rad), std::sin(normal_rad)};
-    const double score = -normal.dot(push);
-    if (score > best_score + 1e-12) {
-      best_score = score;
-      best.index = k;
-      best.outward_normal_rad = normal_rad;
-      best.half_extent_m = (k % 2 == 0 ? size_m.x() : size_m.y()) / 2;
-      best.half_width_m = (k % 2 == 0 ? size_m.y() : size_m.x()) / 2;
-      best.centre_m = object.position() + best.half_extent_m * normal;
+  if (footprint.faces == 0) {
+    best.index = -1;
+    best.outward_normal_rad = geometry::wrap_angle(push_direction_rad + kPi);
+  } else {
+    double best_score = -2;
+    const std::vector<double> normals = face_normals_rad(footprint, object.theta_rad);
+    for (int k = 0; k < static_cast<int>(normals.size()); ++k) {
+      const double score = -std::cos(normals[k] - push_direction_rad);
+      if (score > best_score + 1e-12) {
+        best_score = score;
+        best.index = k;
+        best.outward_normal_rad = normals[k];
+      }
     }
   }
+  best.half_extent_m = centre_to_face_m(footprint, object.theta_rad, best.outward_normal_rad);
+  best.half_width_m = face_half_width_m(footprint, object.theta_rad, best.outward_normal_rad);
+  const Eigen::Vector2d normal{std::cos(best.outward_normal_rad), std::sin(best.outward_normal_rad)};
+  best.centre_m = object.position() + best.half_extent_m * normal;
   return best;
 }
 
 PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                   const Eigen::Vector2d& size_m, double push_direction_rad,
+                   const Footprint& footprint, double push_direction_rad,
                    const PushPlanParams& params) {
   PushPlan plan;
-  plan.face = choose_push_face(object, size_m, push_direction_rad);
+  plan.face = choose_push_face(object, footprint, push_direction_rad);
   // Into the face, expressed near the current wrist angle.
   const double into_face = plan.face.outward_normal_rad + kPi;
   plan.heading_rad =
@@ -75,9 +79,9 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
 }
 
 PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                           const Eigen::Vector2d& size_m, const Eigen::Vector2d& p_target,
+                           const Footprint& footprint, const Eigen::Vector2d& p_target,
                            const PushPlanParams& params) {
-  return plan_push(X_TableFlange_now, object, size_m,
+  return plan_push(X_TableFlange_now, object, footprint,
                    initial_push_direction_rad(object.position(), p_target), params);
 }
 

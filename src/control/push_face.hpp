@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "control/footprint.hpp"
 #include "geometry/pose.hpp"
 
 namespace c2f::control {
@@ -14,9 +15,10 @@ namespace c2f::control {
 double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
                                   const Eigen::Vector2d& p_target);
 
-/// One face of the object's bounding rectangle.
+/// One face of the object's footprint.
 struct PushFace {
-  /// 0: +x of the object, 1: +y, 2: -x, 3: -y (object frame).
+  /// Which of face_normals_rad (for a rectangle 0: +x of the object, 1: +y, 2: -x, 3: -y);
+  /// -1 for a round footprint.
   int index = 0;
   /// The face's outward normal in the table frame (rad).
   double outward_normal_rad = 0;
@@ -28,10 +30,10 @@ struct PushFace {
 };
 
 /// The face to push so the object moves along `push_direction_rad`: the one whose outward
-/// normal points most nearly against that direction (the side facing away from the target).
-/// `object`: centre and orientation of the bounding rectangle; `size_m`: its length along the
-/// object's x and width along its y (both > 0).
-PushFace choose_push_face(const geometry::Pose2& object, const Eigen::Vector2d& size_m,
+/// normal points most nearly against that direction (the side facing away from the target); on
+/// a round footprint the point straight against it. `object`: centre and orientation.
+/// Throws std::invalid_argument for an invalid footprint.
+PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint,
                           double push_direction_rad);
 
 struct PushPlanParams {
@@ -65,12 +67,12 @@ struct PushPlan {
 /// `heading_rad` is chosen equal to the end effector's r modulo 2 pi so the wrist turns at most
 /// half a turn.
 PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                   const Eigen::Vector2d& size_m, double push_direction_rad,
+                   const Footprint& footprint, double push_direction_rad,
                    const PushPlanParams& params);
 
 /// plan_push with the paper's initial-push-face rule toward `p_target`.
 PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                           const Eigen::Vector2d& size_m, const Eigen::Vector2d& p_target,
+                           const Footprint& footprint, const Eigen::Vector2d& p_target,
                            const PushPlanParams& params);
 
 }  // namespace c2f::control

@@ -18,12 +18,28 @@ double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double dir
 }
 
 double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
-                                 const geometry::Pose2& target) {
+                                 const geometry::Pose2& target, int faces) {
+  const int n = faces >= 3 ? faces : 4;
+  const Eigen::Vector2d along{std::cos(target.theta_rad), std::sin(target.theta_rad)};
   const Eigen::Vector2d normal{-std::sin(target.theta_rad), std::cos(target.theta_rad)};
-  const double signed_distance = normal.dot(p_Table_objectCentre - target.position());
-  const double half_turn = geometry::kPi / 2;
-  return geometry::wrap_angle(signed_distance > 0 ? target.theta_rad - half_turn
-                                                  : target.theta_rad + half_turn);
+  const Eigen::Vector2d to_target = target.position() - p_Table_objectCentre;
+  const double toward_line = normal.dot(to_target) >= 0 ? 1.0 : -1.0;
+  const double toward_target = along.dot(to_target) >= 0 ? 1.0 : -1.0;
+  double best = 0, best_directness = -2, best_progress = -2;
+  for (int k = 0; k < n; ++k) {
+    // Pushing the face whose outward normal is -d (at the target orientation) moves along d.
+    const double d = geometry::wrap_angle(target.theta_rad + geometry::kPi + 2 * geometry::kPi * k / n);
+    const Eigen::Vector2d u{std::cos(d), std::sin(d)};
+    const double directness = toward_line * normal.dot(u);
+    const double progress = toward_target * along.dot(u);
+    if (directness > best_directness + 1e-9 ||
+        (directness > best_directness - 1e-9 && progress > best_progress)) {
+      best = d;
+      best_directness = directness;
+      best_progress = progress;
+    }
+  }
+  return best;
 }
 
 double TargetAlignment::update(double bearing_rad, double reference_bearing_rad, double dt_s) {

@@ -18,11 +18,16 @@ double bearing_to_point_rad(const geometry::Pose2& X_TableSensor,
 /// in a fixed direction: drive this bearing to 0, which is the paper's fixed reference bearing.
 double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double direction_rad);
 
-/// Stage 2's push direction (table frame, rad): orthogonal to the target orientation, from the
-/// object's centre toward the line through the target along `target.theta_rad`.
-/// When the centre is on the line, returns target.theta_rad + pi/2.
+/// Stage 2's push direction (table frame, rad): toward the line through the target along
+/// `target.theta_rad`, square to one of the object's faces as they lie at the target
+/// orientation, so that once the tactile servo has the pushed face flat on the sensor the object
+/// has the target orientation. For a rectangle (faces 4) and any footprint whose faces include
+/// the line's normal this is orthogonal to the target orientation (the paper's Fig. 5); a
+/// hexagon is pushed along the face normal 30 deg off it. Of two equally direct directions the
+/// one that also advances toward the target along the line wins. `faces`: as control::Footprint
+/// (0, round: treated as 4). When the centre is on the line, pushes toward +normal.
 double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
-                                 const geometry::Pose2& target);
+                                 const geometry::Pose2& target, int faces);
 
 /// PID on the bearing error (bearing - reference, wrapped) → lateral move along y_S (m).
 /// Pushing to the right of an object's centre turns it left (and the servoed sensor with it),

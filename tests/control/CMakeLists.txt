@@ -5,6 +5,7 @@ add_executable(control_test
   sensor_move_test.cpp
   termination_test.cpp
   object_centre_test.cpp
-  push_face_test.cpp)
+  push_face_test.cpp
+  footprint_test.cpp)
 target_link_libraries(control_test PRIVATE c2f_control GTest::gtest_main)
 gtest_discover_tests(control_test)

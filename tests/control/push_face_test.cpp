@@ -23,7 +23,7 @@ TEST(PushFace, DirectionAlongTheLargerDistance) {
 
 TEST(PushFace, FaceAwayFromTheTargetInEachQuadrant) {
   const c2f::geometry::Pose2 object{0.3, 0.0, 0.0};
-  const Eigen::Vector2d size{0.06, 0.04};
+  const Footprint size{0.06, 0.04};
   struct Case {
     Eigen::Vector2d target;
     int face;

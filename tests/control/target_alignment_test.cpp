@@ -24,10 +24,23 @@ TEST(TargetAlignment, BearingOfDirectionWraps) {
 TEST(TargetAlignment, Stage2DirectionPointsAtTheTargetLine) {
   // Target orientation along x: the line is y = 0.5. From below, push +y; from above, -y.
   const c2f::geometry::Pose2 target{1.0, 0.5, 0.0};
-  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.3}, target), kPi / 2, 1e-12);
-  EXPECT_NEAR(stage2_push_direction_rad({1.3, 0.9}, target), -kPi / 2, 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.3}, target, 4), kPi / 2, 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({1.3, 0.9}, target, 4), -kPi / 2, 1e-12);
   const c2f::geometry::Pose2 diagonal{0, 0, kPi / 4};
-  EXPECT_NEAR(stage2_push_direction_rad({1, 0}, diagonal), 3 * kPi / 4, 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({1, 0}, diagonal, 4), 3 * kPi / 4, 1e-12);
+  // Round objects and octagons have a face normal across the line too.
+  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.3}, target, 0), kPi / 2, 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.3}, target, 8), kPi / 2, 1e-12);
+}
+
+TEST(TargetAlignment, Stage2PushesAHexagonAlongAFaceNormalTowardTheTarget) {
+  // A hexagon at the target orientation (faces at 0, 60, 120 deg) has no face across a line
+  // along x: it is pushed 30 deg off the normal, on the side that advances toward the target.
+  const c2f::geometry::Pose2 target{1.0, 0.5, 0.0};
+  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.3}, target, 6), deg_to_rad(60), 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({1.2, 0.3}, target, 6), deg_to_rad(120), 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({0.8, 0.7}, target, 6), deg_to_rad(-60), 1e-12);
+  EXPECT_NEAR(stage2_push_direction_rad({1.2, 0.7}, target, 6), deg_to_rad(-120), 1e-12);
 }
 
 TEST(TargetAlignment, TargetLeftMovesRight) {

@@ -28,6 +28,18 @@ TEST(PosePorts, BadTextIsAConversionError) {
   EXPECT_THROW(StringConverter<geometry::Pose2>::parse("1;x;2"), bt::ConversionError);
   EXPECT_THROW(StringConverter<geometry::Pose4>::parse("1;2;3"), bt::ConversionError);
   EXPECT_THROW(StringConverter<ObjectSize>::parse("50;-1;50"), bt::ConversionError);
+  EXPECT_THROW(StringConverter<ObjectSize>::parse("50;50;50;2"), bt::ConversionError);
+  EXPECT_THROW(StringConverter<ObjectSize>::parse("50;50;50;6.5"), bt::ConversionError);
+}
+
+TEST(PosePorts, ObjectSizeCarriesItsFaces) {
+  // Three numbers: the paper's rectangle model; a fourth gives the number of faces.
+  EXPECT_EQ(StringConverter<ObjectSize>::parse("60;52;50").faces, 4);
+  const ObjectSize hexagon = StringConverter<ObjectSize>::parse("60;52;50;6");
+  EXPECT_EQ(hexagon.faces, 6);
+  EXPECT_NEAR(hexagon.width_m, 0.052, 1e-12);
+  EXPECT_EQ(StringConverter<ObjectSize>::to_string(hexagon), "60;52;50;6");
+  EXPECT_EQ(StringConverter<ObjectSize>::parse("70;70;60;0").faces, 0);
 }
 
 }  // namespace
