@@ -10,6 +10,7 @@
 #include "app/coarse_data.hpp"
 #include "app/perception_cli.hpp"
 #include "app/registry.hpp"
+#include "app/sim_backend.hpp"
 #include "app/tactile_data.hpp"
 #include "geometry/units.hpp"
 #include "perception/tactile_estimator.hpp"
@@ -44,6 +45,15 @@ struct Stats {
   }
   nlohmann::ordered_json json() const { return nlohmann::ordered_json::array({mean(), stddev()}); }
 };
+
+/// The default scene and models folder are found like `c2f demo` finds its data (the source
+/// tree, the install prefix, then the current folder), so `c2f eval` runs from any folder;
+/// paths given on the command line are used as they are.
+EvalOptions with_data_defaults(EvalOptions o, bool scene_given, bool models_given) {
+  if (!scene_given) o.scene = find_data_file(o.scene);
+  if (!models_given) o.models = find_data_file(o.models);
+  return o;
+}
 
 int eval_coarse_command(const EvalOptions& o) {
   const sim::Scene scene = load_scene_for_perception(o.scene, o.catalogue);
@@ -151,19 +161,31 @@ void add_eval_command(CLI::App& app, CommandContext& context) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* coarse = cmd->add_subcommand("coarse", "Closed-loop coarse localisation from random start poses above random objects");
   CLI::App* tactile = cmd->add_subcommand("tactile", "Contact depth and angle on fresh simulated contacts");
+  auto given = std::make_shared<std::vector<std::pair<CLI::Option*, CLI::Option*>>>();  // scene, models
   for (CLI::App* sub : {coarse, tactile}) {
-    sub->add_option("--scene", o->scene, "Scene (camera, tactile and catalogue)")->capture_default_str();
+    CLI::Option* scene = sub->add_option("--scene", o->scene, "Scene (camera, tactile and catalogue)")->capture_default_str();
     sub->add_option("--catalogue", o->catalogue, "Object catalogue replacing the scene's");
     sub->add_option("--objects", o->objects, "Comma-separated object names");
-    sub->add_option("--models", o->models, "Folder of the model files")->capture_default_str();
+    CLI::Option* models = sub->add_option("--models", o->models, "Folder of the model files")->capture_default_str();
+    given->emplace_back(scene, models);
     sub->add_option("--n", o->n, "Trials per object (coarse, default 10) or contacts (tactile, default 1000)");
     sub->add_option("--seed", o->seed, "First seed")->capture_default_str();
     sub->add_flag("--json", o->json, "Machine-readable output");
   }
   tactile->add_option("--estimator", o->estimator, "learned | geometric")->capture_default_str()
       ->check(CLI::IsMember({"learned", "geometric"}));
-  coarse->callback([o, &context] { run_reporting_errors(context, [&] { return eval_coarse_command(*o); }); });
-  tactile->callback([o, &context] { run_reporting_errors(context, [&] { return eval_tactile_command(*o); }); });
+  coarse->callback([o, given, &context] {
+    const auto& [scene, models] = (*given)[0];
+    run_reporting_errors(context, [&] {
+      return eval_coarse_command(with_data_defaults(*o, scene->count() > 0, models->count() > 0));
+    });
+  });
+  tactile->callback([o, given, &context] {
+    const auto& [scene, models] = (*given)[1];
+    run_reporting_errors(context, [&] {
+      return eval_tactile_command(with_data_defaults(*o, scene->count() > 0, models->count() > 0));
+    });
+  });
 }
 
 }  // namespace c2f::app

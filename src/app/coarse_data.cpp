@@ -8,6 +8,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 #include "perception/localisation.hpp"
+#include "perception/outline_polygon.hpp"
 #include "sim/camera_renderer.hpp"
 #include "sim/sim_robot.hpp"
 
@@ -37,6 +38,11 @@ TrueRectangle true_rectangle(const sim::ObjectSpec& spec, const geometry::Pose2&
   const Eigen::Vector2d centre_from_centroid = Eigen::Rotation2Dd(pose.theta_rad) * centre_O;
   t.pose.theta_rad = perception::rectangle_direction_rad(pose.theta_rad + angle, centre_from_centroid);
   return t;
+}
+
+double true_face_direction_rad(const sim::ObjectSpec& spec, const geometry::Pose2& pose) {
+  const int faces = spec.is_prism() ? static_cast<int>(spec.footprint_m.size()) : 0;
+  return perception::face_normal_direction_rad(faces, true_rectangle(spec, pose).pose.theta_rad);
 }
 
 std::optional<double> rectangle_period_rad(const sim::ObjectSpec& spec) {
@@ -259,7 +265,8 @@ CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spe
   trial.y_err_mm = geometry::m_to_mm(std::abs(r.object.pose.y_m - truth.y_m));
   trial.size_err_mm = geometry::m_to_mm(std::abs(r.object.length_m - rect.length_m) +
                                         std::abs(r.object.width_m - rect.width_m)) / 2;
-  if (const auto e = geometry::symmetric_angle_error(r.object.pose.theta_rad, rect.pose.theta_rad,
+  if (const auto e = geometry::symmetric_angle_error(r.object.pose.theta_rad,
+                                                     true_face_direction_rad(spec, truth),
                                                      scoring_period_rad(spec))) {
     trial.theta_err_deg = std::abs(geometry::rad_to_deg(*e));
   }

@@ -24,6 +24,12 @@ struct TrueRectangle {
 };
 TrueRectangle true_rectangle(const sim::ObjectSpec& spec, const geometry::Pose2& pose);
 
+/// The orientation vision reports for `spec` at `pose` (table frame, rad): the true rectangle's
+/// direction turned to a face normal by perception::face_normal_direction_rad with the
+/// footprint's side count (0 for round objects). For boxes and regular prisms it is the
+/// catalogue's frame modulo the object's symmetry; scoring compares against it.
+double true_face_direction_rad(const sim::ObjectSpec& spec, const geometry::Pose2& pose);
+
 /// Period (rad) in which the set of an object's minimum-area rectangles repeats: gcd of its
 /// rotational symmetry and 90°; nullopt for round objects. The bottleneck's yaw is defined
 /// modulo this (the rectangle axis nearest the end effector's yaw).

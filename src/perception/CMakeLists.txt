@@ -1,6 +1,8 @@
 add_library(c2f_perception
   segmentation.cpp
   localisation.cpp
+  outline_polygon.cpp
+  round_outline.cpp
   mlp_regressor.cpp
   geometric_tactile.cpp
   learned_tactile.cpp

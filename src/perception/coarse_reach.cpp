@@ -6,6 +6,8 @@
 
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
+#include "perception/outline_polygon.hpp"
+#include "perception/round_outline.hpp"
 
 namespace c2f::perception {
 
@@ -79,9 +81,19 @@ CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCal
                               bottleneck_blob_->touches_border ? "; cut off by the image border" : ""));
     }
     CoarseResult r;
-    r.object = locate_object(*bottleneck_blob_, camera, bottleneck_, std::max(0.0, *h),
+    // A round outline may be a sphere's silhouette, which the disc model reads several percent
+    // small; a sphere resting on the table explains both views with one radius.
+    const std::optional<double> sphere_r =
+        count_faces(bottleneck_blob_->contour) == 0
+            ? sphere_on_table_radius_m({{z1, s1}, {camera_height_m, s2}}, camera.intrinsics.fx_px)
+            : std::nullopt;
+    r.outline_height_m = sphere_r ? *sphere_r : std::max(0.0, *h);
+    r.object = locate_object(*bottleneck_blob_, camera, bottleneck_, r.outline_height_m,
                              params_.pixel_growth_px);
-    r.outline_height_m = std::max(0.0, *h);
+    if (sphere_r) {
+      r.object.length_m = r.object.width_m = 2 * *sphere_r;
+      r.sphere = true;
+    }
     // The bottleneck as measured: above the centre, at plane G, aligned with the rectangle.
     r.bottleneck = {r.object.pose.x_m, r.object.pose.y_m, bottleneck_.z_m,
                     bottleneck_.r_rad + geometry::wrap_to_period(r.object.pose.theta_rad - bottleneck_.r_rad,

@@ -3,8 +3,9 @@
 // the image at the arm's current (still) pose and returns where to move next. Model f guides the
 // camera down through region D; near plane G model g takes over and centres it on the
 // bottleneck; then a height probe (a second view higher up) measures the height of the object's
-// outline from the change of its apparent size, and the object's pose and size are read from
-// the bottleneck image through the camera model. No ground truth is used.
+// outline from the change of its apparent size (or, for a round outline both views explain as a
+// sphere resting on the table, the sphere's radius: round_outline.hpp), and the object's pose
+// and size are read from the bottleneck image through the camera model. No ground truth is used.
 #include <optional>
 #include <string>
 
@@ -63,8 +64,12 @@ struct CoarseStep {
 /// The coarse phase's result: the object as seen from the bottleneck.
 struct CoarseResult {
   ObjectObservation object;
-  /// Height of the object's outline above the table (its top for a prism), metres.
+  /// Height of the object's outline above the table, metres: its top for a prism or cylinder,
+  /// the centre for a sphere (the plane its position is read on).
   double outline_height_m = 0;
+  /// The outline was recognised as a sphere resting on the table (sphere_on_table_radius_m):
+  /// the object's size is the sphere's diameter, not the silhouette's back-projection.
+  bool sphere = false;
   /// The bottleneck as the camera measured it (above the object's centre at the height where g
   /// converged, aligned with its rectangle): the final step's target.
   geometry::Pose4 bottleneck;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "geometry/units.hpp"
+#include "perception/outline_polygon.hpp"
 
 namespace c2f::perception {
 
@@ -61,9 +62,10 @@ ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration
   ObjectObservation obs;
   obs.length_m = long_side.norm();
   obs.width_m = (a_longer ? side_b : side_a).norm();
-  obs.pose = {centre.x(), centre.y(),
-              rectangle_direction_rad(std::atan2(long_side.y(), long_side.x()),
-                                      rect_centre_T - centre)};
+  obs.faces = count_faces(blob.contour);
+  const double rectangle_rad =
+      rectangle_direction_rad(std::atan2(long_side.y(), long_side.x()), rect_centre_T - centre);
+  obs.pose = {centre.x(), centre.y(), face_normal_direction_rad(obs.faces, rectangle_rad)};
   return obs;
 }
 

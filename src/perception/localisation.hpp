@@ -16,13 +16,18 @@
 
 namespace c2f::perception {
 
-/// The object seen from above: its centre (the region's centroid), the orientation of its
-/// bounding rectangle's long side (rectangle_direction_rad), and the rectangle's size
-/// (length >= width), metres.
+/// The object seen from above: its centre (the region's centroid), its orientation in the
+/// catalogue's frame (face_normal_direction_rad: a face normal for a regular polygon, a box's
+/// long side; the bounding rectangle's direction for round outlines, where it means nothing),
+/// and the bounding rectangle's size (length >= width), metres.
 struct ObjectObservation {
   geometry::Pose2 pose;
   double length_m = 0;
   double width_m = 0;
+  /// Flat faces of the outline (count_faces): 0 = round or unknown (no face to push on), else
+  /// 3..kMaxFaces sides; `pose.theta_rad` is then the outward normal of one face, the others
+  /// at multiples of 360° / faces for a regular polygon.
+  int faces = 0;
 };
 
 /// The camera's pose in the table frame for the end effector at `X_TableFlange`.
@@ -35,7 +40,8 @@ std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& ca
                                               const Eigen::Isometry3d& X_TableCamera,
                                               const Eigen::Vector2d& uv, double plane_height_m);
 
-/// The blob seen on the plane z = `top_height_m`. The contour runs through boundary pixel
+/// The blob seen on the plane z = `top_height_m`, with its face count (count_faces on the
+/// contour) and the orientation in the catalogue's frame. The contour runs through boundary pixel
 /// centres, so `pixel_growth_px` is added to the rectangle's sides to recover the region's full
 /// extent: +1 for an ideal (area-sampling) camera; a renderer that fills every pixel its polygon
 /// touches needs about -1 (the coarse model file stores the value calibrated on its data). Throws std::invalid_argument when a corner does

@@ -4,6 +4,12 @@ add_executable(perception_test
   localisation_test.cpp
   tactile_test.cpp
   mlp_regressor_test.cpp
-  coarse_model_test.cpp)
-target_link_libraries(perception_test PRIVATE c2f_perception GTest::gtest_main)
+  coarse_model_test.cpp
+  outline_polygon_test.cpp
+  round_outline_test.cpp
+  catalogue_orientation_test.cpp)
+# c2f_sim only to render the catalogue's objects with the simulator's camera (the perception
+# library itself does not depend on the simulator).
+target_link_libraries(perception_test PRIVATE c2f_perception c2f_sim GTest::gtest_main)
+target_compile_definitions(perception_test PRIVATE C2F_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(perception_test)
