@@ -12,18 +12,20 @@ Executor::Executor(bt::Tree& tree, std::shared_ptr<bt::ManualClock> clock, Execu
 }
 
 ExecutionResult Executor::run() {
-  ExecutionResult result;
+  ExecutionResult& result = progress_;
+  result = ExecutionResult{};
   try {
     while (!options_.max_ticks || result.ticks < *options_.max_ticks) {
       if (result.ticks > 0) {
         if (between_ticks_) between_ticks_(options_.tick_period_s);
         clock_->advance(options_.tick_period_s);
       }
+      ++result.ticks;  // counted before it runs, so a tick that throws is counted
       result.status = tree_.tick_once();
-      ++result.ticks;
       if (result.status != bt::NodeStatus::kRunning) break;
     }
   } catch (...) {
+    result.end_time_s = clock_->now_s();
     tree_.halt();
     throw;
   }

@@ -43,15 +43,21 @@ class Executor {
 
   void set_between_ticks(BetweenTicksHook hook) { between_ticks_ = std::move(hook); }
 
-  /// Runs the loop. Exceptions from nodes (PortError, ScriptError, ...) propagate after the
-  /// tree has been halted.
+  /// Runs the loop. Exceptions from nodes (PortError, ScriptError, ...) and from the hook
+  /// propagate after the tree has been halted; progress() then says how far the loop got.
   ExecutionResult run();
+
+  /// The loop so far: after run() returned, its result; after run() threw, the ticks started
+  /// (the one that threw included; a throw from the hook is before its tick starts), the clock
+  /// then (end_time_s) and the status of the last tick that returned (IDLE if none did).
+  const ExecutionResult& progress() const { return progress_; }
 
  private:
   bt::Tree& tree_;
   std::shared_ptr<bt::ManualClock> clock_;
   ExecutorOptions options_;
   BetweenTicksHook between_ticks_;
+  ExecutionResult progress_;
 };
 
 }  // namespace c2f::app

@@ -323,9 +323,11 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
   } catch (const RobotFault& f) {
     faulted = true;
     reason = "fault: " + f.reason;
+    result = executor.progress();  // the ticks reached, for the fault's row and --json
     result.status = bt::NodeStatus::kFailure;
   } catch (const std::exception& e) {
     reason = fmt::format("{}: error while ticking: {}", req.tree_file, e.what());
+    result = executor.progress();
     result.status = bt::NodeStatus::kFailure;
   }
   if (!faulted && !robot->fault().empty()) {

@@ -323,6 +323,7 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
     result = executor.run();
   } catch (const std::exception& e) {
     error = fmt::format("{}: error while ticking: {}", req.tree_file, e.what());
+    result = executor.progress();  // the ticks reached, for the fault's row and --json
     result.status = bt::NodeStatus::kFailure;
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

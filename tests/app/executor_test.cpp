@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "app/executor.hpp"
@@ -73,6 +74,41 @@ TEST(Executor, NodeErrorsPropagateAfterHalting) {
   Executor executor(*f.tree, f.clock, ExecutorOptions{});
   EXPECT_THROW(executor.run(), std::exception);
   EXPECT_EQ(f.tree->root_node().status(), bt::NodeStatus::kIdle);
+}
+
+TEST(Executor, ATickThatThrowsKeepsTheTicksAndTimeReached) {
+  // Ticks 1 and 2: RUNNING; tick 3: the Scripted node succeeds and the Script throws.
+  Fixture f("<Sequence><Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/><Script code=\"y := missing\"/></Sequence>");
+  ExecutorOptions options;
+  options.tick_period_s = 0.05;
+  Executor executor(*f.tree, f.clock, options);
+  EXPECT_THROW(executor.run(), std::exception);
+  EXPECT_EQ(executor.progress().ticks, 3);
+  EXPECT_NEAR(executor.progress().end_time_s, 0.10, 1e-12);
+  EXPECT_EQ(executor.progress().status, bt::NodeStatus::kRunning);  // tick 2's, the last that returned
+  EXPECT_FALSE(executor.progress().hit_tick_limit);
+}
+
+TEST(Executor, AHookThatThrowsKeepsTheTicksDoneBeforeIt) {
+  Fixture f("<Scripted statuses=\"RUNNING\"/>");
+  ExecutorOptions options;
+  options.tick_period_s = 0.02;
+  Executor executor(*f.tree, f.clock, options);
+  int calls = 0;
+  executor.set_between_ticks([&](double) {
+    if (++calls == 4) throw std::runtime_error("the robot faulted");
+  });
+  EXPECT_THROW(executor.run(), std::runtime_error);
+  EXPECT_EQ(executor.progress().ticks, 4);  // the hook threw before tick 5
+  EXPECT_NEAR(executor.progress().end_time_s, 0.06, 1e-12);
+  EXPECT_EQ(f.tree->root_node().status(), bt::NodeStatus::kIdle);  // halted
+  // A second run starts from nothing; on success progress() is the result.
+  calls = -100;
+  options.max_ticks = 2;
+  Executor again(*f.tree, f.clock, options);
+  const ExecutionResult r = again.run();
+  EXPECT_EQ(again.progress().ticks, r.ticks);
+  EXPECT_EQ(r.ticks, 2);
 }
 
 }  // namespace
