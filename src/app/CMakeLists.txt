@@ -11,6 +11,7 @@ add_executable(c2f
   cmd_robot.cpp
   executor.cpp
   node_factory.cpp
+  skill_event_rows.cpp
 )
 set_target_properties(c2f PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(c2f PRIVATE ${PROJECT_SOURCE_DIR}/src)

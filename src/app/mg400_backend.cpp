@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "app/executor.hpp"
+#include "app/skill_event_rows.hpp"
 #include "bt/console_logger.hpp"
 #include "bt/factory.hpp"
 #include "bt/load_error.hpp"
@@ -58,56 +59,27 @@ class Mg400Recorder final : public nodes::SkillEventSink {
   explicit Mg400Recorder(db::TrialLogger* logger) : logger_(logger) {}
 
   void on_skill_event(const nodes::SkillEventRecord& e) override {
-    if (e.kind == "start") {
-      starts_[e.node_path] = e.time_s;
-      return;
-    }
-    if (logger_ == nullptr) return;
-    db::SkillEvent row;
-    row.path = e.node_path;
-    row.skill = e.skill;
-    if (e.skill == "PushStage1") row.stage = 1;
-    if (e.skill == "PushStage2") row.stage = 2;
-    if (e.skill == "PushStage3") row.stage = 3;
-    row.start_time_s = starts_.count(e.node_path) ? starts_[e.node_path] : e.time_s;
-    row.end_time_s = e.time_s;
-    row.result = e.kind;
-    row.details = e.details;
-    logger_->log_skill_event(row);
+    std::optional<db::SkillEvent> row = rows_.row(e);
+    if (logger_ != nullptr && row) logger_->log_skill_event(*row);
   }
 
   void on_localisation(const nodes::LocalisationRecord& l) override {
     if (logger_ == nullptr) return;
-    db::Localisation row;
-    row.time_s = l.time_s;
-    row.kind = l.kind == "check" ? "relocalise" : l.kind;
-    row.estimate_x_mm = m_to_mm(l.estimate.x_m);
-    row.estimate_y_mm = m_to_mm(l.estimate.y_m);
+    db::Localisation row = localisation_row(l);
     row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
     logger_->log_localisation(row);
   }
 
   void on_push_sample(const nodes::PushSampleRecord& s) override {
     ++pushes_;
-    if (logger_ == nullptr) return;
-    db::Sample row;
-    row.time_s = s.time_s;
-    row.ee_x_mm = m_to_mm(s.end_effector.x_m);
-    row.ee_y_mm = m_to_mm(s.end_effector.y_m);
-    row.ee_z_mm = m_to_mm(s.end_effector.z_m);
-    row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
-    row.object = to_mm(s.object_estimate);
-    row.stage = s.stage;
-    row.contact_depth_mm = m_to_mm(s.contact_depth_m);
-    row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
-    logger_->log_sample(row);
+    if (logger_ != nullptr) logger_->log_sample(sample_row(s, to_mm(s.object_estimate)));
   }
 
   std::int64_t pushes() const { return pushes_; }
 
  private:
   db::TrialLogger* logger_;
-  std::map<std::string, double> starts_;
+  SkillEventRows rows_;
   std::int64_t pushes_ = 0;
 };
 

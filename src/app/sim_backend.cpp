@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "app/executor.hpp"
+#include "app/skill_event_rows.hpp"
 #include "app/trial_metrics.hpp"
 #include "bt/console_logger.hpp"
 #include "bt/factory.hpp"
@@ -55,31 +56,13 @@ class Recorder final : public nodes::SkillEventSink {
   };
 
   void on_skill_event(const nodes::SkillEventRecord& e) override {
-    if (e.kind == "start") {
-      starts_[e.node_path] = e.time_s;
-      return;
-    }
-    if (logger_ == nullptr) return;
-    db::SkillEvent row;
-    row.path = e.node_path;
-    row.skill = e.skill;
-    if (e.skill == "PushStage1") row.stage = 1;
-    if (e.skill == "PushStage2") row.stage = 2;
-    if (e.skill == "PushStage3") row.stage = 3;
-    row.start_time_s = starts_.count(e.node_path) ? starts_[e.node_path] : e.time_s;
-    row.end_time_s = e.time_s;
-    row.result = e.kind;
-    row.details = e.details;
-    logger_->log_skill_event(row);
+    std::optional<db::SkillEvent> row = rows_.row(e);
+    if (logger_ != nullptr && row) logger_->log_skill_event(*row);
   }
 
   void on_localisation(const nodes::LocalisationRecord& l) override {
     if (logger_ == nullptr) return;
-    db::Localisation row;
-    row.time_s = l.time_s;
-    row.kind = l.kind == "check" ? "relocalise" : l.kind;
-    row.estimate_x_mm = m_to_mm(l.estimate.x_m);
-    row.estimate_y_mm = m_to_mm(l.estimate.y_m);
+    db::Localisation row = localisation_row(l);
     const std::size_t i = nearest_object(l.estimate.position());
     const geometry::Pose2 truth = robot_.world().object_pose(i);
     const auto period = metric_symmetry(robot_.world().object_spec(i));
@@ -96,18 +79,7 @@ class Recorder final : public nodes::SkillEventSink {
     const std::size_t i = nearest_object(s.object_estimate.position());
     const geometry::Pose2 truth = robot_.world().object_pose(i);
     trail_.push_back({i, truth.position(), s.stage});
-    if (logger_ == nullptr) return;
-    db::Sample row;
-    row.time_s = s.time_s;
-    row.ee_x_mm = m_to_mm(s.end_effector.x_m);
-    row.ee_y_mm = m_to_mm(s.end_effector.y_m);
-    row.ee_z_mm = m_to_mm(s.end_effector.z_m);
-    row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
-    row.object = to_mm(truth);
-    row.stage = s.stage;
-    row.contact_depth_mm = m_to_mm(s.contact_depth_m);
-    row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
-    logger_->log_sample(row);
+    if (logger_ != nullptr) logger_->log_sample(sample_row(s, to_mm(truth)));
   }
 
   const std::vector<Point>& trail() const { return trail_; }
@@ -126,7 +98,7 @@ class Recorder final : public nodes::SkillEventSink {
 
   sim::SimRobot& robot_;
   db::TrialLogger* logger_;
-  std::map<std::string, double> starts_;
+  SkillEventRows rows_;
   std::vector<Point> trail_;
   std::int64_t pushes_ = 0;
 };

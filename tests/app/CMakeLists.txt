@@ -11,3 +11,9 @@ add_executable(executor_test executor_test.cpp ${PROJECT_SOURCE_DIR}/src/app/exe
 target_include_directories(executor_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(executor_test PRIVATE c2f_bt GTest::gtest_main)
 gtest_discover_tests(executor_test)
+
+# The backends' shared rows of the skills' reports, linked from source.
+add_executable(skill_event_rows_test skill_event_rows_test.cpp ${PROJECT_SOURCE_DIR}/src/app/skill_event_rows.cpp)
+target_include_directories(skill_event_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(skill_event_rows_test PRIVATE c2f_nodes GTest::gtest_main)
+gtest_discover_tests(skill_event_rows_test)
