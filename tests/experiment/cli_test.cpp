@@ -105,10 +105,9 @@ nlohmann::json trial_results(const fs::path& dir, const std::string& db, std::in
   return kept;
 }
 
-// KNOWN BUG (disabled so CI stays green; see docs/results.md): sim/world.cpp reseeds ODE's
-// process-wide dRand before every step, so worlds stepped on two threads race on it and --jobs 2
-// differs from --jobs 1 by ~0.05 mm. Sequential runs (and --resume) are exact.
-TEST_F(ExperimentCli, DISABLED_JobsTwoGivesTheSameResultsAsJobsOne) {
+// Trials run in worker processes with --jobs > 1 (sim/world.cpp reseeds ODE's process-wide
+// dRand before every step, so threads would race on it): the numbers must be the same bits.
+TEST_F(ExperimentCli, JobsTwoGivesTheSameResultsAsJobsOne) {
   const nlohmann::ordered_json one = parse(run_c2f(tiny_fine("one.db", 1), dir_));
   const nlohmann::ordered_json two = parse(run_c2f(tiny_fine("two.db", 2), dir_));
   EXPECT_EQ(one["rows"], two["rows"]);
@@ -116,8 +115,37 @@ TEST_F(ExperimentCli, DISABLED_JobsTwoGivesTheSameResultsAsJobsOne) {
   const nlohmann::json b = trial_results(dir_, "two.db", two["run"].get<std::int64_t>());
   ASSERT_EQ(a.size(), 4u);
   EXPECT_EQ(a, b);
-  // The trials ran in a different order on the threads but were logged in plan order.
+  // The trials ran in two processes but were logged in plan order.
   for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b[i]["trial_index"], static_cast<int>(i));
+}
+
+TEST_F(ExperimentCli, AFaultKeepsTheTicksAndSimulatedTimeReached) {
+  // Three RUNNING ticks, then the Script throws on tick 4.
+  const fs::path tree = dir_ / "throws.xml";
+  {
+    std::FILE* f = std::fopen(tree.string().c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\"><BehaviorTree ID=\"Main\"><Sequence>"
+               "<Scripted statuses=\"RUNNING;RUNNING;RUNNING;SUCCESS\"/><Script code=\"y := missing\"/>"
+               "</Sequence></BehaviorTree></root>\n",
+               f);
+    std::fclose(f);
+  }
+  for (int jobs : {1, 2}) {
+    const std::string db = "fault" + std::to_string(jobs) + ".db";
+    const nlohmann::ordered_json j =
+        parse(run_c2f({"experiment", "fine", "--objects", "cuboid", "--trials", "2", "--methods", "multi", "--tree",
+                       tree.string(), "--jobs", std::to_string(jobs), "--db", (dir_ / db).string(), "--json"},
+                      dir_));
+    const nlohmann::json rows = trial_results(dir_, db, j["run"].get<std::int64_t>());
+    ASSERT_EQ(rows.size(), 2u);
+    for (const auto& row : rows) {
+      EXPECT_EQ(row["status"], "fault") << row;
+      EXPECT_NE(row["reason"].get<std::string>().find("error while ticking"), std::string::npos) << row;
+      EXPECT_EQ(row["ticks"], 4) << row;
+      EXPECT_NEAR(row["sim_time_s"].get<double>(), 0.06, 1e-9) << row;
+    }
+  }
 }
 
 TEST_F(ExperimentCli, JsonShape) {

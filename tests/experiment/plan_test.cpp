@@ -1,15 +1,11 @@
 // The experiment harness's pure parts: trial plans and seeds, trial scenes, the paper's rows,
-// port overrides, the in-order parallel runner.
+// port overrides, progress. (The parallel runner: parallel_runner_test.cpp.)
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <chrono>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
 #include "app/experiment/paper_reference.hpp"
-#include "app/experiment/parallel_runner.hpp"
 #include "app/experiment/port_overrides.hpp"
 #include "app/experiment/progress.hpp"
 #include "app/experiment/trial_plan.hpp"
@@ -146,63 +142,6 @@ TEST(PortOverrides, SetsDeclaredPortsOnlyWhereAbsent) {
   // The result still loads.
   EXPECT_NO_THROW(factory.create_tree_from_text(out.xml, "t.xml"));
   EXPECT_THROW(apply_port_overrides("<root><unclosed>", "bad.xml", factory, {{"tactile", "x"}}), std::runtime_error);
-}
-
-TEST(ParallelRunner, DeliversInPlanOrderWithTheSameOutcomesForAnyJobs) {
-  std::vector<TrialSpec> plan;
-  for (int i = 0; i < 17; ++i) {
-    TrialSpec spec;
-    spec.index = i;
-    spec.seed = trial_seed(5, "o", i);
-    plan.push_back(spec);
-  }
-  const auto run = [](const TrialSpec& spec) {
-    // Uneven durations, so later trials often finish first.
-    std::this_thread::sleep_for(std::chrono::milliseconds((spec.index * 7) % 5));
-    TrialOutcome out;
-    out.info.trial_index = spec.index;
-    out.result.error_x_mm = static_cast<double>(spec.seed % 1000);
-    return out;
-  };
-  std::vector<std::pair<int, double>> serial, parallel;
-  run_trials(plan, 1, run, [&](const TrialSpec& s, TrialOutcome&& o) { serial.emplace_back(s.index, *o.result.error_x_mm); });
-  run_trials(plan, 4, run, [&](const TrialSpec& s, TrialOutcome&& o) {
-    EXPECT_EQ(o.info.trial_index, s.index);
-    parallel.emplace_back(s.index, *o.result.error_x_mm);
-  });
-  ASSERT_EQ(serial.size(), plan.size());
-  for (std::size_t i = 0; i < serial.size(); ++i) EXPECT_EQ(serial[i].first, static_cast<int>(i));
-  EXPECT_EQ(serial, parallel);
-}
-
-TEST(ParallelRunner, AnErrorStopsTheRunAndPropagates) {
-  std::vector<TrialSpec> plan;
-  for (int i = 0; i < 40; ++i) {
-    TrialSpec spec;
-    spec.index = i;
-    plan.push_back(spec);
-  }
-  std::atomic<int> started{0};
-  int delivered = 0;
-  const auto run = [&](const TrialSpec& spec) {
-    ++started;
-    if (spec.index == 5) throw std::runtime_error("trial 5 broke");
-    // Later trials take a little while, as real ones do, so the workers see the stop flag
-    // before they could have drained the whole plan.
-    if (spec.index > 5) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    return TrialOutcome{};
-  };
-  EXPECT_THROW(run_trials(plan, 3, run, [&](const TrialSpec&, TrialOutcome&&) { ++delivered; }), std::runtime_error);
-  EXPECT_EQ(delivered, 5);  // trials 0..4, in order
-  EXPECT_LT(started.load(), 40);
-  delivered = 0;
-  EXPECT_THROW(run_trials(plan, 2, [](const TrialSpec&) { return TrialOutcome{}; },
-                          [&](const TrialSpec& s, TrialOutcome&&) {
-                            if (s.index == 3) throw std::runtime_error("database full");
-                            ++delivered;
-                          }),
-               std::runtime_error);
-  EXPECT_EQ(delivered, 3);
 }
 
 TEST(Progress, DurationsAndSilenceOffATerminal) {

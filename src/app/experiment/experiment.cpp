@@ -269,6 +269,9 @@ int run_experiment(const ExperimentOptions& options) {
       run_trials(
           todo, o.jobs,
           [&](const TrialSpec& spec) { return run_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method)); },
+          [&](const TrialSpec& spec, const std::string& reason) {
+            return lost_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method), reason);
+          },
           [&](const TrialSpec&, TrialOutcome&& outcome) {
             const bool ok = outcome.result.status == db::TrialStatus::kSuccess;
             log_outcome(*logger, std::move(outcome));

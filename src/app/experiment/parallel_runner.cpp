@@ -1,73 +1,114 @@
 #include "app/experiment/parallel_runner.hpp"
 
-#include <atomic>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
+#include <fmt/format.h>
+#include <poll.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <optional>
-#include <thread>
+#include <stdexcept>
+
+#include "app/experiment/outcome_wire.hpp"
+#include "app/experiment/worker_process.hpp"
 
 namespace c2f::app::experiment {
+namespace {
 
-void run_trials(const std::vector<TrialSpec>& plan, int jobs, const TrialFunction& run, const DeliverFunction& deliver) {
+/// A place for one worker; the worker is started when there is a trial for it, and again
+/// after it died.
+struct Slot {
+  std::optional<WorkerProcess> worker;
+  std::optional<std::size_t> trial;  ///< the plan position it is running
+};
+
+/// Waits until at least one busy slot's socket has something (an answer, or end-of-file).
+void wait_for_busy(std::vector<Slot>& slots) {
+  std::vector<pollfd> fds;
+  for (const Slot& s : slots) {
+    if (s.trial) fds.push_back({s.worker->fd(), POLLIN, 0});
+  }
+  if (fds.empty()) throw std::logic_error("run_trials: waiting with no trial running");
+  while (::poll(fds.data(), fds.size(), -1) < 0) {
+    if (errno != EINTR) throw std::runtime_error(fmt::format("waiting for the worker processes: {}", std::strerror(errno)));
+  }
+}
+
+}  // namespace
+
+void run_trials(const std::vector<TrialSpec>& plan, int jobs, const TrialFunction& run, const LostTrialFunction& lost,
+                const DeliverFunction& deliver) {
   if (jobs <= 1 || plan.size() <= 1) {
     for (const TrialSpec& spec : plan) deliver(spec, run(spec));
     return;
   }
-  std::mutex mutex;
-  std::condition_variable ready;
+  const WorkerProcess::Serve serve = [&](std::uint64_t i) { return encode_outcome(run(plan.at(i))); };
+  std::vector<Slot> slots(std::min(static_cast<std::size_t>(jobs), plan.size()));
   std::vector<std::optional<TrialOutcome>> done(plan.size());
-  std::vector<std::exception_ptr> errors(plan.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
+  std::vector<std::optional<std::string>> errors(plan.size());
+  bool stopping = false;  // a trial threw: start no more
+  std::size_t next_run = 0;
 
-  const auto worker = [&] {
-    for (;;) {
-      if (stop.load()) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= plan.size()) return;
-      std::optional<TrialOutcome> outcome;
-      std::exception_ptr error;
-      try {
-        outcome = run(plan[i]);
-      } catch (...) {
-        error = std::current_exception();
-      }
-      {
-        std::lock_guard lock(mutex);
-        done[i] = std::move(outcome);
-        errors[i] = error;
-        if (error) stop = true;
-      }
-      ready.notify_all();
+  // On every way out (a throw from deliver included) the slots' destructors kill the workers.
+  for (std::size_t next_deliver = 0; next_deliver < plan.size();) {
+    if (done[next_deliver]) {
+      TrialOutcome outcome = std::move(*done[next_deliver]);
+      done[next_deliver].reset();
+      deliver(plan[next_deliver], std::move(outcome));
+      ++next_deliver;
+      continue;
     }
-  };
-  std::vector<std::jthread> workers;
-  const std::size_t n_workers = std::min(static_cast<std::size_t>(jobs), plan.size());
-  for (std::size_t w = 0; w < n_workers; ++w) workers.emplace_back(worker);
+    if (errors[next_deliver]) throw std::runtime_error(*errors[next_deliver]);
 
-  std::exception_ptr failure;
-  for (std::size_t i = 0; i < plan.size() && !failure; ++i) {
-    std::optional<TrialOutcome> outcome;
-    {
-      std::unique_lock lock(mutex);
-      ready.wait(lock, [&] { return done[i].has_value() || errors[i] != nullptr; });
-      if (errors[i]) {
-        failure = errors[i];
-        break;
+    for (Slot& slot : slots) {
+      if (stopping || next_run >= plan.size()) break;
+      if (slot.trial) continue;
+      if (slot.worker) {  // an idle worker may have been killed since its last answer
+        WorkerMessage ignored;
+        if (slot.worker->read_available(ignored) == WorkerProcess::Read::kClosed) {
+          (void)slot.worker->reap();
+          slot.worker.reset();
+        }
       }
-      outcome = std::move(done[i]);
-      done[i].reset();
+      if (!slot.worker) {
+        std::vector<int> others;
+        for (const Slot& s : slots) {
+          if (s.worker) others.push_back(s.worker->fd());
+        }
+        slot.worker.emplace(WorkerProcess::start(serve, others));
+      }
+      slot.worker->send(next_run);
+      slot.trial = next_run++;
     }
-    try {
-      deliver(plan[i], std::move(*outcome));
-    } catch (...) {
-      failure = std::current_exception();
+
+    wait_for_busy(slots);
+    for (Slot& slot : slots) {
+      if (!slot.trial) continue;
+      const std::size_t i = *slot.trial;
+      WorkerMessage message;
+      switch (slot.worker->read_available(message)) {
+        case WorkerProcess::Read::kPending:
+          break;
+        case WorkerProcess::Read::kMessage:
+          if (message.ok) {
+            done[i] = decode_outcome(message.payload);
+          } else {
+            errors[i] = std::move(message.payload);
+            stopping = true;
+          }
+          slot.trial.reset();
+          break;
+        case WorkerProcess::Read::kClosed: {
+          const pid_t pid = slot.worker->pid();
+          const std::string how = slot.worker->reap();
+          slot.worker.reset();
+          slot.trial.reset();
+          done[i] = lost(plan[i], fmt::format("worker process {} died while running the trial: {}", pid, how));
+          break;
+        }
+      }
     }
   }
-  stop = true;
-  workers.clear();  // joins: running trials finish, none starts
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace c2f::app::experiment

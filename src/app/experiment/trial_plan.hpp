@@ -1,7 +1,7 @@
 #pragma once
 // The trial plans of the paper's protocols (§IV.A), as plain data: which object, method, initial
 // position and orientation stratum, and the per-trial seed. A plan depends only on its inputs, so
-// every trial can be run on its own (in any order, on any thread) and give the same result.
+// every trial can be run on its own (in any order, in any process) and give the same result.
 //
 // Table III (fine): for each object and method, `trials` trials over the scene's named initial
 // positions (round-robin: trial j at position j mod P), each perturbed uniformly in x and y by the

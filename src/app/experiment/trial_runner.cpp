@@ -147,7 +147,40 @@ std::optional<geometry::Pose2> blackboard_target(const bt::Blackboard& bb) {
   }
 }
 
+/// What the database knows of a trial before it runs: its identity, the object's outline and
+/// initial pose (ground truth, before any step), the target.
+db::TrialInfo trial_info(const TrialSpec& spec, const sim::SimRobot& robot, const std::optional<geometry::Pose2>& target) {
+  db::TrialInfo info;
+  info.trial_index = spec.index;
+  info.method = spec.method;
+  info.object = spec.object;
+  if (spec.method != "coarse") {
+    info.position_index = spec.position_index;
+    info.orientation_index = spec.orientation_index;
+  }
+  info.seed = static_cast<std::int64_t>(spec.seed);
+  for (const auto& v : robot.world().object_spec(0).footprint_m) info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
+  info.initial = to_mm(robot.world().object_pose(0));
+  if (target) info.target = to_mm(*target);
+  return info;
+}
+
 }  // namespace
+
+TrialOutcome lost_trial(const TrialSpec& spec, const sim::Scene& scene, const TrialSetup& setup,
+                        const std::string& reason) {
+  TrialOutcome out;
+  sim::SimRobot robot(scene, spec.seed);
+  auto context = make_context(robot, scene, setup);
+  bt::Factory factory;
+  factory.set_clock(std::make_shared<bt::ManualClock>(robot.now_s()));
+  nodes::register_skills(factory, context);
+  bt::Tree tree = load_tree(factory, setup);
+  out.info = trial_info(spec, robot, setup.has_target ? blackboard_target(*tree.root_blackboard()) : std::nullopt);
+  out.result.status = db::TrialStatus::kFault;
+  out.result.reason = reason;
+  return out;
+}
 
 void check_trial_setup(const sim::Scene& scene, const TrialSetup& setup) {
   sim::SimRobot robot(scene, 1);
@@ -179,19 +212,9 @@ TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const Tri
   tree.add_observer(std::shared_ptr<bt::TransitionObserver>(&recorder, [](bt::TransitionObserver*) {}));
 
   const sim::ObjectSpec& object = robot.world().object_spec(0);
-  out.info.trial_index = spec.index;
-  out.info.method = spec.method;
-  out.info.object = spec.object;
-  if (spec.method != "coarse") {
-    out.info.position_index = spec.position_index;
-    out.info.orientation_index = spec.orientation_index;
-  }
-  out.info.seed = static_cast<std::int64_t>(spec.seed);
-  for (const auto& v : object.footprint_m) out.info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
-  out.info.initial = to_mm(robot.world().object_pose(0));
   const std::optional<geometry::Pose2> target =
       setup.has_target ? blackboard_target(*tree.root_blackboard()) : std::nullopt;
-  if (target) out.info.target = to_mm(*target);
+  out.info = trial_info(spec, robot, target);
 
   ExecutorOptions options;
   options.tick_period_s = setup.tick_period_s;
@@ -204,6 +227,7 @@ TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const Tri
     result = executor.run();
   } catch (const std::exception& e) {
     error = fmt::format("error while ticking: {}", e.what());
+    result = executor.progress();  // the ticks reached, for the fault's row
     result.status = bt::NodeStatus::kFailure;
   }
   recorder.close_open_skills();

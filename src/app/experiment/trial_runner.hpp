@@ -1,7 +1,8 @@
 #pragma once
 // One simulated trial, in-process and self-contained: its own SimRobot, factory, tree and clock,
-// nothing shared and mutable, so trials may run on several threads at once. Everything the
-// database wants about the trial is returned (not written), for the caller to log in order.
+// nothing shared and mutable but the simulator's process-wide random generator (so concurrent
+// trials run in separate processes: parallel_runner.hpp). Everything the database wants about
+// the trial is returned (not written), for the caller to log in order.
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -37,10 +38,17 @@ struct TrialOutcome {
 };
 
 /// Runs `spec` on `scene` (the trial's scene, see trial_plan.hpp) with `setup`. Errors while
-/// ticking become a trial with status fault and the error as its reason; never throws for them.
+/// ticking become a trial with status fault and the error as its reason, with the ticks and
+/// simulated time reached; never throws for them.
 /// Throws for bad input only (a tree or blackboard value that does not load), which the caller
 /// checks once before running trials (check_trial_setup).
 TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const TrialSetup& setup);
+
+/// The row of a trial that did not finish because the process running it died: status fault
+/// with `reason`, the trial's identity, initial pose and target as run_trial records them, no
+/// final pose, errors, ticks or events (they died with the process). Throws as run_trial.
+TrialOutcome lost_trial(const TrialSpec& spec, const sim::Scene& scene, const TrialSetup& setup,
+                        const std::string& reason);
 
 /// Loads the tree and writes the blackboard entries once, without running: throws
 /// std::runtime_error with a message naming the file or the key for bad input.
