@@ -13,6 +13,8 @@ using geometry::m_to_mm;
 std::string check_physics(const World& world, const PhysicsLimits& limits) {
   const TableSpec& t = world.table();
   for (std::size_t i = 0; i < world.object_count(); ++i) {
+    // A sleeping object's state is the one that passed the check after an earlier step.
+    if (world.object_unchanged_by_last_step(i)) continue;
     const Eigen::Isometry3d X = world.object_isometry(i);
     const Eigen::Vector3d p = X.translation();
     const Eigen::Vector3d v = world.object_linear_velocity(i);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "geometry/units.hpp"
 #include "sim/shape_mesh.hpp"
@@ -13,6 +14,21 @@ namespace {
 
 /// Contacts slipping faster than this are treated as sliding.
 constexpr double kSlidingSpeed_m_s = 5e-4;
+
+/// ODE space categories: the space hands the callback only pairs where one geom's category is in
+/// the other's collide bits, so table/wall pairs (static, they exert nothing on each other) and
+/// table/sensor pairs (the dome grazes the table at push height; the table does not act on a
+/// kinematic body) never reach it. Walls still meet the sensor: the monitor reports that.
+constexpr unsigned long kTableCategory = 1, kWallCategory = 2, kObjectCategory = 4, kSensorCategory = 8;
+constexpr unsigned long kTableCollides = kObjectCategory;
+constexpr unsigned long kWallCollides = kObjectCategory | kSensorCategory;
+constexpr unsigned long kObjectCollides = kTableCategory | kWallCategory | kObjectCategory | kSensorCategory;
+constexpr unsigned long kSensorCollides = kWallCategory | kObjectCategory;
+
+void set_bits(dGeomID g, unsigned long category, unsigned long collides) {
+  dGeomSetCategoryBits(g, category);
+  dGeomSetCollideBits(g, collides);
+}
 
 struct OdeProcess {
   OdeProcess() { dInitODE2(0); }
@@ -84,6 +100,7 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
 
   dGeomID table = dCreatePlane(space_, 0, 0, 1, 0);
   dGeomSetData(table, &table_tag_);
+  set_bits(table, kTableCategory, kTableCollides);
 
   for (const Wall& w : walls_) {
     dGeomID g = dCreateBox(space_, w.length_m, w.thickness_m, w.height_m);
@@ -93,6 +110,7 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
     dGeomSetRotation(g, R);
     static_tags_.push_back(std::make_unique<GeomTag>(GeomTag{Kind::kWall, -1}));
     dGeomSetData(g, static_tags_.back().get());
+    set_bits(g, kWallCategory, kWallCollides);
   }
 
   for (std::size_t i = 0; i < objects.size(); ++i) add_object(objects[i], static_cast<int>(i));
@@ -105,10 +123,12 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
   dGeomID dome = dCreateSphere(space_, R);
   dGeomSetBody(dome, sensor_body_);
   dGeomSetData(dome, &sensor_tag_);
+  set_bits(dome, kSensorCategory, kSensorCollides);
   const double body_len = 0.03;
   dGeomID shaft = dCreateCylinder(space_, R, body_len);
   dGeomSetBody(shaft, sensor_body_);
   dGeomSetData(shaft, &sensor_tag_);
+  set_bits(shaft, kSensorCategory, kSensorCollides);
   dMatrix3 Ry;
   dRFromAxisAndAngle(Ry, 0, 1, 0, geometry::kPi / 2);  // cylinder axis z -> x
   dGeomSetOffsetRotation(shaft, Ry);
@@ -128,6 +148,7 @@ void World::add_object(const PlacedObject& placed, int index) {
   b->name = placed.name;
   b->spec = placed.spec;
   b->tag = {Kind::kObject, index};
+  b->state_after_step.fill(std::nan(""));
   const ObjectSpec& s = b->spec;
   b->body = dBodyCreate(world_);
   dMass m;
@@ -170,6 +191,7 @@ void World::add_object(const PlacedObject& placed, int index) {
   dBodySetMass(b->body, &m);
   dGeomSetBody(b->geom, b->body);
   dGeomSetData(b->geom, &b->tag);
+  set_bits(b->geom, kObjectCategory, kObjectCollides);
   names_.push_back(b->name);
   objects_.push_back(std::move(b));
   set_object_pose(static_cast<std::size_t>(index), placed.pose);
@@ -182,6 +204,7 @@ void World::set_object_pose(std::size_t i, const geometry::Pose2& pose) {
   dBodySetLinearVel(b.body, 0, 0, 0);
   dBodySetAngularVel(b.body, 0, 0, 0);
   dBodyEnable(b.body);
+  b.unchanged = false;  // the monitor must look at the new pose
 }
 
 Eigen::Isometry3d World::object_isometry(std::size_t i) const {
@@ -225,10 +248,14 @@ Eigen::Isometry3d World::X_TableSensor() const { return sensor_frame(flange_, ta
 
 void World::set_end_effector_motion(const geometry::Pose4& now, const geometry::Pose4& next) {
   flange_ = now;
-  const Eigen::Isometry3d X0 = sensor_frame(now, tactile_.p_FlangeDomeCentre_m);
-  const Eigen::Isometry3d X1 = sensor_frame(next, tactile_.p_FlangeDomeCentre_m);
-  const Eigen::Vector3d p = X0.translation();
-  const Eigen::Vector3d v = (X1.translation() - p) / step_s_;
+  // Each step's `now` is the previous step's `next`: reuse its dome centre (compared bit for
+  // bit, so the result is the same as computing it again).
+  const Eigen::Vector3d p = std::memcmp(&now, &next_flange_, sizeof now) == 0
+                                ? p_next_dome_
+                                : Eigen::Vector3d(sensor_frame(now, tactile_.p_FlangeDomeCentre_m).translation());
+  next_flange_ = next;
+  p_next_dome_ = sensor_frame(next, tactile_.p_FlangeDomeCentre_m).translation();
+  const Eigen::Vector3d v = (p_next_dome_ - p) / step_s_;
   dBodySetPosition(sensor_body_, p.x(), p.y(), p.z());
   set_rotation_z(sensor_body_, now.r_rad);
   dBodySetLinearVel(sensor_body_, v.x(), v.y(), v.z());
@@ -252,25 +279,41 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
     return;
   }
   // Order so that `ga` is an object.
-  if (!a_obj) {
-    std::swap(ga, gb);
-    std::swap(ta, tb);
+  if (!a_obj) std::swap(ga, gb);
+  const auto* t_other = static_cast<const GeomTag*>(dGeomGetData(gb));
+  const Body& oa = *objects_[static_cast<std::size_t>(static_cast<const GeomTag*>(dGeomGetData(ga))->object_index)];
+  // A sleeping object on the table or against a wall: its contacts only matter if something
+  // wakes it later in this pass (ODE builds islands from awake bodies only, and a sleeping body
+  // has not moved since its penetration was last checked), so the pair waits in the queue and
+  // is collided after the pass only then. (ODE 0.16's simple space visits an object's pairs with
+  // the table and walls after those with the sensor and other objects, so this never defers a
+  // contact that is used; the queue keeps the result right whatever the order.)
+  if ((t_other->kind == Kind::kTable || t_other->kind == Kind::kWall) && !dBodyIsEnabled(oa.body)) {
+    pairs_.push_back({ga, gb, 0, -1});
+    return;
   }
-  const bool sensor = tb->kind == Kind::kSensor;
-  constexpr int kMax = 8;
-  dContactGeom cg[kMax];
-  const int n = dCollide(ga, gb, kMax, cg, sizeof(dContactGeom));
+  if (contact_geoms_.size() < contact_geom_count_ + kMaxContactsPerPair) contact_geoms_.resize(contact_geom_count_ + kMaxContactsPerPair);
+  dContactGeom* cg = contact_geoms_.data() + contact_geom_count_;
+  const int n = dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
   if (n == 0) return;
+  if (t_other->kind == Kind::kSensor || t_other->kind == Kind::kObject) {
+    dBodyEnable(oa.body);
+    if (t_other->kind == Kind::kObject) dBodyEnable(dGeomGetBody(gb));
+  }
+  pairs_.push_back({ga, gb, contact_geom_count_, n});
+  contact_geom_count_ += static_cast<std::size_t>(n);
+}
+
+void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) {
+  const auto* ta = static_cast<const GeomTag*>(dGeomGetData(ga));
+  const auto* tb = static_cast<const GeomTag*>(dGeomGetData(gb));
+  const bool sensor = tb->kind == Kind::kSensor;
   const Body& oa = *objects_[static_cast<std::size_t>(ta->object_index)];
   double mu = oa.spec.friction;
   if (tb->kind == Kind::kTable) mu = std::sqrt(oa.spec.friction * table_.friction);
   if (tb->kind == Kind::kObject) mu = std::sqrt(oa.spec.friction * objects_[static_cast<std::size_t>(tb->object_index)]->spec.friction);
   if (sensor) mu = tactile_.friction;
   dBodyID ba = dGeomGetBody(ga), bb = dGeomGetBody(gb);
-  if (sensor || tb->kind == Kind::kObject) {
-    dBodyEnable(ba);
-    if (tb->kind == Kind::kObject) dBodyEnable(bb);
-  }
   // Soft contact of the dome: erp = h k / (h k + c), cfm = 1 / (h k + c).
   const double hk = step_s_ * tactile_.stiffness_n_m;
   const double soft_erp = hk / (hk + tactile_.damping_n_s_m);
@@ -331,7 +374,19 @@ void World::step() {
   stats_ = ContactStats{};
   stats_.names = &names_;
   feedback_count_ = 0;
+  pairs_.clear();
+  contact_geom_count_ = 0;
   dSpaceCollide(space_, this, &World::near_callback);
+  // Contact joints in the order the space found the pairs, as if each had been made at once:
+  // the solver's constraint order (and so its bits) depends on it.
+  for (const PendingPair& p : pairs_) {
+    if (p.count >= 0) {
+      add_contacts(p.object_geom, p.other_geom, contact_geoms_.data() + p.first, p.count);
+    } else if (dBodyIsEnabled(dGeomGetBody(p.object_geom))) {  // woken in this pass
+      dContactGeom cg[kMaxContactsPerPair];
+      add_contacts(p.object_geom, p.other_geom, cg, dCollide(p.object_geom, p.other_geom, kMaxContactsPerPair, cg, sizeof(dContactGeom)));
+    }
+  }
   // ODE's quick step reorders constraints with its process-wide generator: reseed it per step
   // so a world's trajectory does not depend on what ran before it in the process.
   dRandSetSeed(steps_);
@@ -341,6 +396,15 @@ void World::step() {
     stats_.sensor_force_n -= Eigen::Vector3d(f.f1[0], f.f1[1], f.f1[2]);  // reaction on the sensor
   }
   dJointGroupEmpty(contacts_);
+  for (auto& o : objects_) {
+    std::array<dReal, 21> x;
+    std::memcpy(x.data(), dBodyGetPosition(o->body), 3 * sizeof(dReal));
+    std::memcpy(x.data() + 3, dBodyGetRotation(o->body), 12 * sizeof(dReal));
+    std::memcpy(x.data() + 15, dBodyGetLinearVel(o->body), 3 * sizeof(dReal));
+    std::memcpy(x.data() + 18, dBodyGetAngularVel(o->body), 3 * sizeof(dReal));
+    o->unchanged = std::memcmp(x.data(), o->state_after_step.data(), sizeof x) == 0;
+    o->state_after_step = x;
+  }
   time_s_ += step_s_;
   ++steps_;
 }

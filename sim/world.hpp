@@ -7,6 +7,7 @@
 #include <ode/ode.h>
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,10 @@ class World {
   geometry::Pose2 object_pose(std::size_t i) const;
   Eigen::Vector3d object_linear_velocity(std::size_t i) const;
   Eigen::Vector3d object_angular_velocity(std::size_t i) const;
+  /// True if object i's state (position, rotation, velocities) is bit for bit what it was after
+  /// the step before the last one: a sleeping object (ODE auto-disable), unless teleported. The
+  /// physics monitor skips such objects: their state has been checked already.
+  bool object_unchanged_by_last_step(std::size_t i) const { return objects_.at(i)->unchanged; }
   /// Teleports object i (at rest) to a planar pose on the table.
   void set_object_pose(std::size_t i, const geometry::Pose2& pose);
 
@@ -92,10 +97,27 @@ class World {
     std::vector<double> planes, points;
     std::vector<unsigned> polygons;
     GeomTag tag{Kind::kObject, 0};
+    /// The body's position, rotation, linear and angular velocity after the last step.
+    std::array<dReal, 21> state_after_step{};
+    bool unchanged = false;
   };
 
+  /// A colliding pair found by the space, object geom first: its contact geoms are
+  /// contact_geoms_[first, first + count), or count < 0 if the object was asleep and the pair
+  /// was left for after the pass (it is collided only if the object has woken meanwhile).
+  struct PendingPair {
+    dGeomID object_geom;
+    dGeomID other_geom;
+    std::size_t first;
+    int count;
+  };
+  static constexpr int kMaxContactsPerPair = 8;
+
   static void near_callback(void* data, dGeomID a, dGeomID b);
+  /// The space's callback: wakes objects the sensor or another object touches and queues the pair.
   void collide_pair(dGeomID a, dGeomID b);
+  /// Creates the contact joints of one pair (object geom `ga` first) and updates stats_.
+  void add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n);
   void add_object(const PlacedObject& placed, int index);
 
   double step_s_;
@@ -105,6 +127,9 @@ class World {
   std::vector<Wall> walls_;
   TactileSpec tactile_;
   geometry::Pose4 flange_;
+  /// The last `next` flange pose and its dome centre: the next call's `now` is usually it.
+  geometry::Pose4 next_flange_{std::nan(""), 0, 0, 0};
+  Eigen::Vector3d p_next_dome_ = Eigen::Vector3d::Zero();
 
   dWorldID world_ = nullptr;
   /// This world's own stepping implementation: ODE's default one is shared by every world of
@@ -122,6 +147,10 @@ class World {
   static constexpr int kMaxSensorFeedback = 64;
   std::array<dJointFeedback, kMaxSensorFeedback> feedback_{};
   int feedback_count_ = 0;
+  // Per-step scratch, kept to avoid allocating every step.
+  std::vector<PendingPair> pairs_;
+  std::vector<dContactGeom> contact_geoms_;
+  std::size_t contact_geom_count_ = 0;
   ContactStats stats_;
 };
 

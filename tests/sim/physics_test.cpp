@@ -109,6 +109,16 @@ TEST(PhysicsMonitor, ReportsAnObjectOffTheTable) {
   EXPECT_EQ(robot.now_s(), t);
 }
 
+TEST(PhysicsMonitor, ChecksASleepingObjectAgainOnceMoved) {
+  SimRobot robot(single(), 1);
+  robot.advance(1.0);  // the object settles and falls asleep
+  ASSERT_TRUE(robot.world().object_unchanged_by_last_step(0));
+  EXPECT_EQ(check_physics(robot.world()), "");
+  robot.world().set_object_pose(0, {0.9, 0.0, 0.0});  // teleported while asleep
+  EXPECT_FALSE(robot.world().object_unchanged_by_last_step(0));
+  EXPECT_NE(check_physics(robot.world()).find("'cuboid' left the table"), std::string::npos);
+}
+
 TEST(PhysicsMonitor, ReportsNonFiniteState) {
   SimRobot robot(single(), 1);
   robot.world().set_object_pose(0, {std::nan(""), 0.0, 0.0});
