@@ -77,10 +77,10 @@ bt::NodeStatus CoarseReach::running() {
         return move_above(obs->pose.position(), bottleneck_z_m_, Phase::kRefine);
       }
       set_output("object_pose", obs->pose);
-      set_output("object_size", ObjectSize{obs->length_m, obs->width_m, top_m_});
+      set_output("object_size", ObjectSize{obs->length_m, obs->width_m, top_m_, obs->faces});
       emit_localisation("coarse", obs->pose, obs->length_m, obs->width_m);
       return succeed(fmt::format("object at {} size {}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
-                                 bt::StringConverter<ObjectSize>::to_string({obs->length_m, obs->width_m, top_m_})));
+                                 bt::StringConverter<ObjectSize>::to_string({obs->length_m, obs->width_m, top_m_, obs->faces})));
     }
   }
   return fail("unreachable phase");

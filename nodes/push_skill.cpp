@@ -19,7 +19,9 @@ PushSkill::PushSkill(const std::string& name, const bt::NodeConfig& config, std:
     : SkillNode(name, config, std::move(context)), stage_(stage) {}
 
 bt::PortsList PushSkill::common_ports() {
-  return {bt::input_port<geometry::Pose2>("target", "Target object pose \"x;y;theta\" (mm, mm, deg), table frame"),
+  return {bt::input_port<double>("steer_full_deg", 7.0,
+                                 "Target alignment: the target bearing at which the contact slides to its largest offset on the face (deg)"),
+          bt::input_port<geometry::Pose2>("target", "Target object pose \"x;y;theta\" (mm, mm, deg), table frame"),
           bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size from vision \"l;w;h\" (mm)"),
           bt::input_port<geometry::Pose2>("object_pose", "{object_pose}",
                                           "Last vision estimate of the object pose (mm, mm, deg)"),
@@ -28,13 +30,6 @@ bt::PortsList PushSkill::common_ports() {
           bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each discrete pushing move (mm)"),
           bt::output_port<geometry::Pose2>("object_estimate", "{object_estimate}",
                                            "Object centre estimated from the sensor pose and the object size (mm)")};
-}
-
-double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
-                          double push_direction_rad) {
-  // Without a pose, assume the narrow side (a rectangle's width) is across the push.
-  const geometry::Pose2 pose = object_pose.value_or(geometry::Pose2{0, 0, push_direction_rad + geometry::kPi / 2});
-  return control::choose_push_face(pose, footprint(size), push_direction_rad).half_extent_m;
 }
 
 geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m) {
@@ -46,7 +41,18 @@ geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector
 
 Eigen::Vector2d PushSkill::centre_estimate(const PushReading& r) const {
   return control::estimate_object_centre(r.X_TableSensor, robot().tactile_calibration().dome_radius_m,
-                                         r.contact.depth_m, r.contact.angle_rad, half_extent_m_);
+                                         r.contact.depth_m, r.contact.angle_rad, half_extent_m_,
+                                         pusher_->contact_offset_m());
+}
+
+void PushSkill::set_pushed_face(const std::optional<geometry::Pose2>& object_pose, double push_direction_rad) {
+  // Without a pose, assume the narrow side (a rectangle's width) is across the push.
+  const geometry::Pose2 pose = object_pose.value_or(geometry::Pose2{0, 0, push_direction_rad + geometry::kPi / 2});
+  const control::PushFace face = control::choose_push_face(pose, footprint(size_), push_direction_rad);
+  half_extent_m_ = face.half_extent_m;
+  // Keep the dome's contact well inside the face (a round object: a third of its radius).
+  const double max_offset = face.half_width_m > 0 ? 0.6 * face.half_width_m : 0.3 * face.half_extent_m;
+  pusher_->set_contact_offset_range(std::max(0.003, max_offset), steer_full_rad_);
 }
 
 std::string PushSkill::summary(const Eigen::Vector2d& c) const {
@@ -77,13 +83,16 @@ bt::NodeStatus PushSkill::start() {
   if (const std::string w = context().workspace.check_target(target_, reach); !w.empty()) return fail(w);
   PusherParams params;
   params.forward_step_m = geometry::mm_to_m(get_input<double>("forward_step_mm"));
+  const double steer_deg = get_input<double>("steer_full_deg");
+  if (!(steer_deg > 0 && steer_deg <= 90)) return fail(fmt::format("steer_full_deg = {}: must be in (0, 90]", steer_deg));
+  steer_full_rad_ = geometry::deg_to_rad(steer_deg);
   if (!(params.forward_step_m > 0 && params.forward_step_m <= 0.01)) {
     return fail(fmt::format("forward_step_mm = {}: must be in (0, 10]", get_input<double>("forward_step_mm")));
   }
   pusher_ = std::make_unique<TactilePusher>(params, make_estimator(get_input<std::string>("tactile"), context().models_dir));
   pusher_->reset();
-  half_extent_m_ = face_half_extent_m(size_, try_get_input<geometry::Pose2>("object_pose"),
-                                      robot().end_effector_pose().r_rad);
+  inherited_centre_.reset();
+  set_pushed_face(try_get_input<geometry::Pose2>("object_pose"), robot().end_effector_pose().r_rad);
   push_height_m_ = geometry::mm_to_m(get_input<double>("push_height_mm"));
   phase_ = Phase::kPushing;
   if (std::string why = begin(); !why.empty()) return fail(why);
@@ -102,6 +111,12 @@ bt::NodeStatus PushSkill::running() {
   if (phase_ == Phase::kBackingOff) return succeed(summary(last_centre_));
   const PushReading reading = pusher_->sense(robot());
   if (reading.contact.in_contact) {
+    if (inherited_centre_) {
+      pusher_->set_contact_offset_m(control::contact_offset_for_centre(
+          reading.X_TableSensor, robot().tactile_calibration().dome_radius_m, reading.contact.depth_m,
+          reading.contact.angle_rad, half_extent_m_, *inherited_centre_));
+      inherited_centre_.reset();
+    }
     last_centre_ = centre_estimate(reading);
     const geometry::Pose2 estimate{last_centre_.x(), last_centre_.y(), reading.X_TableSensor.theta_rad};
     set_output("object_estimate", estimate);

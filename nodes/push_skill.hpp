@@ -3,7 +3,8 @@
 // the TactilePusher until the stage's termination test holds on the estimated object centre
 // (sensor pose + contact + the object's size from vision), then a short back-off.
 // Common ports: target (Pose2), object_size (ObjectSize, "{object_size}"), tactile
-// ("geometric" | "learned"), forward_step_mm, object_estimate↑ (Pose2, "{object_estimate}").
+// ("geometric" | "learned"), forward_step_mm, steer_full_deg, object_estimate↑ (Pose2,
+// "{object_estimate}").
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,7 +49,13 @@ class PushSkill : public SkillNode {
   /// The estimated centre of the object for a reading in contact.
   Eigen::Vector2d centre_estimate(const PushReading& reading) const;
   double half_extent_m() const { return half_extent_m_; }
-  void set_half_extent_m(double h) { half_extent_m_ = h; }
+  /// The face the sensor pushes: the one of the object at `object_pose` (or, without a pose,
+  /// a rectangle showing its width) that is pushed along `push_direction_rad`. Sets the centre's
+  /// distance behind the face and how far the contact may slide from the face's centre.
+  void set_pushed_face(const std::optional<geometry::Pose2>& object_pose, double push_direction_rad);
+  /// Continue from a previous push: the first reading in contact takes the contact offset that
+  /// puts the estimated centre at `p_centre` (instead of assuming the face's centre).
+  void continue_from_centre(const Eigen::Vector2d& p_centre) { inherited_centre_ = p_centre; }
   TactilePusher& pusher() { return *pusher_; }
 
   geometry::Pose2 target_;
@@ -61,17 +68,13 @@ class PushSkill : public SkillNode {
   std::unique_ptr<TactilePusher> pusher_;
   Phase phase_ = Phase::kPushing;
   double half_extent_m_ = 0;
+  double steer_full_rad_ = 0.12;
+  std::optional<Eigen::Vector2d> inherited_centre_;
   Eigen::Vector2d last_centre_ = Eigen::Vector2d::Zero();
 };
 
 /// The point `short_m` before `target` along its orientation line, on the side of `p_object`
 /// (where the object comes from): stages 1 and 2 aim there, leaving the last stretch to stage 3.
 geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m);
-
-/// Distance from the object's centre to the face pushed along `push_direction_rad`
-/// (control::choose_push_face on the object's footprint); without a pose, a rectangle is
-/// assumed to show its width across the push.
-double face_half_extent_m(const ObjectSize& size, const std::optional<geometry::Pose2>& object_pose,
-                          double push_direction_rad);
 
 }  // namespace c2f::nodes

@@ -4,7 +4,10 @@
 namespace c2f::nodes {
 
 /// Stage 1 (paper Fig. 5): goal-driven tactile push toward the target until the estimated object
-/// centre is within `radius_mm` of the target position.
+/// centre is within `radius_mm` of the target position, or the push is carrying it past the
+/// target (its distance grew `pass_margin_mm` beyond the closest seen: an object that turns
+/// slowly cannot be steered into the radius, and stage 2 brings it onto the line from there), or,
+/// with `stop_short_mm`, it has got as far along the target line as the stop-short point.
 class PushStage1 : public PushSkill {
  public:
   PushStage1(const std::string& name, const bt::NodeConfig& config, std::shared_ptr<SkillContext> context)
@@ -18,6 +21,10 @@ class PushStage1 : public PushSkill {
 
  private:
   double radius_m_ = 0.03;
+  double pass_margin_m_ = 0.002;
+  double closest_m_ = 0;
+  /// With stop_short_mm: the unit vector along the target line toward the full target.
+  std::optional<Eigen::Vector2d> advance_dir_;
 };
 
 }  // namespace c2f::nodes

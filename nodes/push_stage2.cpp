@@ -29,15 +29,18 @@ std::string PushStage2::begin() {
   if (!(t_mm > 0)) return fmt::format("tolerance_mm = {}: must be > 0", t_mm);
   tolerance_m_ = geometry::mm_to_m(t_mm);
   direction_rad_.reset();
-  previous_distance_m_.reset();
   if (const auto estimate = try_get_input<geometry::Pose2>("start_estimate")) {
     const double heading = robot().end_effector_pose().r_rad;
     direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_, size_.faces);
     const double turn = std::abs(geometry::wrap_angle(*direction_rad_ - heading));
+    // The estimate's orientation is the heading it was pushed with: the pushed face is square
+    // to it (its normal is the heading's opposite).
+    const geometry::Pose2 object{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)};
     if (turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
-      // The estimate's orientation is the heading it was pushed with: its faces are square to it.
-      start_approach(plan_for({estimate->x_m, estimate->y_m, heading}, *direction_rad_));
-      set_half_extent_m(face_half_extent_m(size_, *estimate, *direction_rad_));
+      start_approach(plan_for(object, *direction_rad_));
+      set_pushed_face(object, *direction_rad_);
+    } else {
+      continue_from_centre(estimate->position());
     }
   }
   const double short_mm = get_input<double>("stop_short_mm");
@@ -50,11 +53,8 @@ std::string PushStage2::begin() {
 }
 
 bool PushStage2::done(const Eigen::Vector2d& c, const PushReading&) {
-  const double d = control::signed_distance_to_target_line(c, target_);
   if (!direction_rad_) direction_rad_ = control::stage2_push_direction_rad(c, target_, size_.faces);
-  const bool finished = control::stage2_done(previous_distance_m_.value_or(d), d, tolerance_m_);
-  previous_distance_m_ = d;
-  return finished;
+  return control::stage2_done(c, target_, *direction_rad_, tolerance_m_);
 }
 
 double PushStage2::bearing(const Eigen::Vector2d& c, const PushReading& r) {
@@ -63,9 +63,9 @@ double PushStage2::bearing(const Eigen::Vector2d& c, const PushReading& r) {
 }
 
 double PushStage2::forward_limit(const Eigen::Vector2d& c) {
-  // The forward step's share across the line: slow down near the line so it is not overshot.
-  const double d = std::abs(control::signed_distance_to_target_line(c, target_));
-  return std::max(0.0005, std::min(pusher().params().forward_step_m, d));
+  // Slow down near the line so it is not overshot.
+  const double to_go = control::remaining_to_target_line(c, target_, direction_rad_.value_or(0.0));
+  return std::max(0.0005, std::min(pusher().params().forward_step_m, to_go));
 }
 
 }  // namespace c2f::nodes

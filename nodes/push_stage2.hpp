@@ -3,9 +3,10 @@
 
 namespace c2f::nodes {
 
-/// Stage 2 (paper Fig. 5): direction-driven push with the reference bearing fixed orthogonal to
-/// the target orientation, until the estimated centre reaches the line through the target along
-/// its orientation (within `tolerance_mm`, or crossing it).
+/// Stage 2 (paper Fig. 5): direction-driven push with the reference bearing fixed across the
+/// target line, square to one of the object's faces at the target orientation
+/// (control::stage2_push_direction_rad), until the estimated centre reaches the line through the
+/// target along its orientation (within `tolerance_mm` along the push, or past it).
 class PushStage2 : public PushSkill {
  public:
   PushStage2(const std::string& name, const bt::NodeConfig& config, std::shared_ptr<SkillContext> context)
@@ -21,7 +22,6 @@ class PushStage2 : public PushSkill {
  private:
   double tolerance_m_ = 0.001;
   std::optional<double> direction_rad_;
-  std::optional<double> previous_distance_m_;
 };
 
 }  // namespace c2f::nodes

@@ -27,7 +27,7 @@ std::string PushStage3::begin() {
   direction_rad_ = u.dot(target_.position() - object.position()) >= 0 ? target_.theta_rad
                                                                        : geometry::wrap_angle(target_.theta_rad + geometry::kPi);
   start_approach(plan_for(object, direction_rad_));
-  set_half_extent_m(face_half_extent_m(size_, object, direction_rad_));
+  set_pushed_face(object, direction_rad_);
   return {};
 }
 

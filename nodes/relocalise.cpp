@@ -52,7 +52,7 @@ bt::NodeStatus Relocalise::running() {
     return bt::NodeStatus::kRunning;
   }
   set_output("object_pose", obs->pose);
-  set_output("object_size", ObjectSize{obs->length_m, obs->width_m, size_.height_m, size_.faces});
+  set_output("object_size", ObjectSize{obs->length_m, obs->width_m, size_.height_m, obs->faces});
   emit_localisation("relocalise", obs->pose, obs->length_m, obs->width_m);
   return succeed("object at " + bt::StringConverter<geometry::Pose2>::to_string(obs->pose));
 }

@@ -16,8 +16,15 @@ void TactilePusher::reset() {
   servo_.reset();
   alignment_.reset();
   lost_distance_m_ = 0;
+  offset_m_ = 0;
   steps_ = 0;
   last_time_s_ = -1;
+}
+
+void TactilePusher::set_contact_offset_range(double max_offset_m, double full_bearing_rad) {
+  params_.max_contact_offset_m = max_offset_m;
+  params_.alignment.kp = max_offset_m / full_bearing_rad;
+  alignment_ = control::TargetAlignment(params_.alignment);
 }
 
 PushReading TactilePusher::sense(robot::Robot& robot) {
@@ -42,7 +49,9 @@ std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading,
     move.forward_m = std::clamp(forward_limit_m, 0.0, params_.forward_step_m);
     move.normal_m = c.normal_m;
     move.yaw_rad = c.yaw_rad;
-    move.lateral_m = alignment_.update(bearing_rad, 0.0, dt);
+    const double desired = alignment_.update(bearing_rad, 0.0, dt);
+    move.lateral_m = std::clamp(control::lateral_move_to_offset_m(desired, offset_m_, params_.max_contact_offset_m),
+                                -params_.clamps.lateral_m, params_.clamps.lateral_m);
   } else {
     if (lost_distance_m_ >= params_.recover_distance_m) {
       return fmt::format("contact lost for good (no contact after advancing {:.0f} mm)",
@@ -55,6 +64,7 @@ std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading,
       control::compose_sensor_move(robot.end_effector_pose(), calib.p_FlangeDomeCentre_m.head<2>(), move, params_.clamps);
   const robot::CommandResult r = robot.move_linear(next, params_.move_speed_m_s);
   if (!r) return "move refused: " + r.reason;
+  offset_m_ += move.lateral_m;
   return {};
 }
 

@@ -2,7 +2,8 @@
 // The tactile pushing step (Lloyd & Lepora, paper Fig. 3), shared by every pushing skill: read
 // the tactile image, estimate the contact pose, and command one discrete move in the sensor
 // frame: forward step + normal correction (PID on depth) + yaw correction (PID on the contact
-// angle) + lateral move (PID on the target bearing), each clamped. Loss of contact is recovered
+// angle) + lateral move toward the contact offset a PID on the target bearing asks for, each
+// clamped. Loss of contact is recovered
 // by advancing gently along the heading; beyond a distance budget the push fails.
 #include <memory>
 #include <optional>
@@ -23,7 +24,10 @@ struct PusherParams {
   control::TactileServoParams servo{.reference_depth_m = 0.0015,
                                     .depth = {.kp = 0.5, .error_clamp = 0.004},
                                     .angle = {.kp = 0.6, .error_clamp = 0.8}};
-  control::PidGains alignment{.kp = 0.008, .error_clamp = 0.8};
+  /// Bearing (rad) → the contact offset to hold along the face (m).
+  control::PidGains alignment{.kp = 0.09, .error_clamp = 0.8};
+  /// The largest contact offset from the face's centre (m); the skill sets it from the face.
+  double max_contact_offset_m = 0.008;
   control::SensorMoveClamps clamps{.forward_m = 0.004, .normal_m = 0.002, .lateral_m = 0.002, .yaw_rad = 0.12};
   /// Without contact, advance this much per move, at most `recover_distance_m` in total.
   double recover_step_m = 0.002;
@@ -43,8 +47,16 @@ class TactilePusher {
   TactilePusher(PusherParams params, std::unique_ptr<perception::TactileEstimator> estimator);
 
   const PusherParams& params() const { return params_; }
-  /// Resets the PIDs and the contact-loss budget (call at the start of a push).
+  /// Resets the PIDs, the contact-loss budget and the contact offset (call at the start of a
+  /// push, with the sensor on the face's centre).
   void reset();
+  /// How far the contact lies from the face's centre along y_S (m): the sum of the sideways moves
+  /// made in contact since reset() or set_contact_offset_m().
+  double contact_offset_m() const { return offset_m_; }
+  void set_contact_offset_m(double offset_m) { offset_m_ = offset_m; }
+  /// Sets the largest contact offset and the target-alignment gain that reaches it at a bearing
+  /// of `full_bearing_rad`: a narrow face gets a proportionally gentler gain.
+  void set_contact_offset_range(double max_offset_m, double full_bearing_rad);
   /// The current reading. Precondition: the arm is still.
   PushReading sense(robot::Robot& robot);
   /// Commands the next move from `reading`, aiming the target bearing (measured from the sensor
@@ -61,6 +73,7 @@ class TactilePusher {
   control::TactileServo servo_;
   control::TargetAlignment alignment_;
   double lost_distance_m_ = 0;
+  double offset_m_ = 0;
   int steps_ = 0;
   double last_time_s_ = -1;
 };

@@ -12,10 +12,19 @@ namespace c2f::control {
 /// lies `half_extent_m` (half the object's size across that face, from vision) behind the face
 /// along that normal. `contact_depth_m` is the indentation along x_S (the tactile convention).
 /// With a dome of radius R the face's nearest point to the dome centre is at distance
-/// R - depth cos(alpha), so the centre is at p_S + (R - depth cos(alpha) + half_extent) n.
+/// R - depth cos(alpha), so the centre is at p_S + (R - depth cos(alpha) + half_extent) n - o t.
+/// `contact_offset_m` (o) is how far the contact lies from the face's centre along the face's
+/// left tangent t (y_S turned by alpha): the sideways distance the sensor has slid along the face
+/// since it touched the face's centre (TactilePusher::contact_offset_m).
 Eigen::Vector2d estimate_object_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
                                        double contact_depth_m, double contact_angle_rad,
-                                       double half_extent_m);
+                                       double half_extent_m, double contact_offset_m);
+
+/// The contact offset o (see estimate_object_centre) that puts the estimated centre at
+/// `p_centre`: used to carry the offset from one push to the next.
+double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
+                                 double contact_depth_m, double contact_angle_rad,
+                                 double half_extent_m, const Eigen::Vector2d& p_centre);
 
 /// The contact point on the object's surface in the table frame (the foot of the dome centre on
 /// the face), same assumptions.

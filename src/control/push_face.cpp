@@ -15,8 +15,7 @@ using geometry::kPi;
 double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
                                   const Eigen::Vector2d& p_target) {
   const Eigen::Vector2d d = p_target - p_objectCentre;
-  if (std::abs(d.x()) >= std::abs(d.y())) return d.x() >= 0 ? 0.0 : kPi;
-  return d.y() >= 0 ? kPi / 2 : -kPi / 2;
+  return std::atan2(d.y(), d.x());
 }
 
 PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint,

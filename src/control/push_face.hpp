@@ -9,9 +9,11 @@
 
 namespace c2f::control {
 
-/// The paper's rule: push along the table axis (x or y) on which the target is farther from the
-/// object's centre, toward the target. Returns that direction: 0, pi/2, pi or -pi/2. On a tie
-/// the x axis wins.
+/// The direction from the object's centre to the target (rad, table frame). The paper's rule
+/// (push the side facing away from the target along the axis where the distance to it is
+/// larger) is, for a rectangle aligned with the table, the face most opposed to this direction;
+/// choose_push_face on it keeps that rule and extends it to any orientation and face count (an
+/// octagon at (270, 70) mm with the target at (380, 0) mm is pushed at -45 deg, not along x).
 double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
                                   const Eigen::Vector2d& p_target);
 
@@ -70,7 +72,7 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
                    const Footprint& footprint, double push_direction_rad,
                    const PushPlanParams& params);
 
-/// plan_push with the paper's initial-push-face rule toward `p_target`.
+/// plan_push of the face most opposed to the direction to `p_target` (initial_push_direction_rad).
 PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
                            const Footprint& footprint, const Eigen::Vector2d& p_target,
                            const PushPlanParams& params);

@@ -1,5 +1,6 @@
 #include "control/target_alignment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/angles.hpp"
@@ -40,6 +41,10 @@ double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
     }
   }
   return best;
+}
+
+double lateral_move_to_offset_m(double desired_offset_m, double offset_m, double max_offset_m) {
+  return std::clamp(desired_offset_m, -max_offset_m, max_offset_m) - offset_m;
 }
 
 double TargetAlignment::update(double bearing_rad, double reference_bearing_rad, double dt_s) {

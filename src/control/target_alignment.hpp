@@ -29,10 +29,13 @@ double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double dir
 double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
                                  const geometry::Pose2& target, int faces);
 
-/// PID on the bearing error (bearing - reference, wrapped) → lateral move along y_S (m).
-/// Pushing to the right of an object's centre turns it left (and the servoed sensor with it),
-/// so a target to the left (positive error) yields a move to the right (negative y_S) for
-/// positive gains.
+/// PID on the bearing error (bearing - reference, wrapped) → the contact offset along the face
+/// to hold (m, along y_S). Pushing to the right of an object's centre turns it left (and the
+/// servoed sensor with it), so a target to the left (positive error) asks for a contact to the
+/// right (negative y_S) for positive gains. Commanding the offset rather than a sideways velocity
+/// matters: the turn rate follows the offset, so a velocity command integrates twice and the
+/// pusher orbits the object instead of settling on the target (measured: an octagon circled
+/// 180 deg past its stage-1 target).
 class TargetAlignment {
  public:
   TargetAlignment() : TargetAlignment(PidGains{.kp = 0.01, .ki = 0, .kd = 0, .error_clamp = 1.0}) {}
@@ -45,5 +48,9 @@ class TargetAlignment {
  private:
   Pid pid_;
 };
+
+/// The sideways move (m, along y_S) that takes the contact from `offset_m` to `desired_offset_m`,
+/// the desired offset first limited to ±`max_offset_m` (keep the contact on the face).
+double lateral_move_to_offset_m(double desired_offset_m, double offset_m, double max_offset_m);
 
 }  // namespace c2f::control

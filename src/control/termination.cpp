@@ -1,6 +1,7 @@
 #include "control/termination.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace c2f::control {
 
@@ -9,14 +10,27 @@ bool stage1_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p
   return (p_objectCentre - p_target).norm() <= radius_m;
 }
 
+bool stage1_passing_target(double distance_m, double closest_distance_m, double margin_m) {
+  return distance_m > closest_distance_m + margin_m;
+}
+
 double signed_distance_to_target_line(const Eigen::Vector2d& p, const geometry::Pose2& target) {
   const Eigen::Vector2d normal{-std::sin(target.theta_rad), std::cos(target.theta_rad)};
   return normal.dot(p - target.position());
 }
 
-bool stage2_done(double previous_signed_distance_m, double signed_distance_m, double tolerance_m) {
-  if (std::abs(signed_distance_m) <= tolerance_m) return true;
-  return (previous_signed_distance_m > 0) != (signed_distance_m > 0);
+double remaining_to_target_line(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target,
+                                double push_direction_rad) {
+  const Eigen::Vector2d normal{-std::sin(target.theta_rad), std::cos(target.theta_rad)};
+  const Eigen::Vector2d u{std::cos(push_direction_rad), std::sin(push_direction_rad)};
+  const double closing = normal.dot(u);
+  if (std::abs(closing) < 1e-6) return std::numeric_limits<double>::infinity();
+  return normal.dot(target.position() - p_objectCentre) / closing;
+}
+
+bool stage2_done(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target,
+                 double push_direction_rad, double tolerance_m) {
+  return remaining_to_target_line(p_objectCentre, target, push_direction_rad) <= tolerance_m;
 }
 
 double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre,

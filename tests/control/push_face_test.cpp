@@ -14,11 +14,25 @@ using c2f::geometry::deg_to_rad;
 using c2f::geometry::kPi;
 using c2f::geometry::wrap_angle;
 
-TEST(PushFace, DirectionAlongTheLargerDistance) {
-  EXPECT_NEAR(initial_push_direction_rad({0, 0}, {0.2, 0.1}), 0.0, 1e-12);
-  EXPECT_NEAR(initial_push_direction_rad({0, 0}, {-0.2, 0.1}), kPi, 1e-12);
-  EXPECT_NEAR(initial_push_direction_rad({0, 0}, {0.05, 0.1}), kPi / 2, 1e-12);
-  EXPECT_NEAR(initial_push_direction_rad({0, 0}, {0.05, -0.1}), -kPi / 2, 1e-12);
+TEST(PushFace, DirectionTowardTheTarget) {
+  EXPECT_NEAR(initial_push_direction_rad({0, 0}, {0.2, 0.1}), std::atan2(0.1, 0.2), 1e-12);
+  EXPECT_NEAR(initial_push_direction_rad({0.1, 0}, {-0.1, 0}), kPi, 1e-12);
+}
+
+TEST(PushFace, ThePapersFaceForATableAlignedRectangle) {
+  // The face most opposed to the direction to the target is the paper's: the side facing away
+  // from the target along the axis where the distance to it is larger.
+  const c2f::geometry::Pose2 object{0.0, 0.0, 0.0};
+  EXPECT_EQ(choose_push_face(object, {0.05, 0.05}, initial_push_direction_rad({0, 0}, {0.2, 0.1})).index, 2);
+  EXPECT_EQ(choose_push_face(object, {0.05, 0.05}, initial_push_direction_rad({0, 0}, {-0.2, 0.1})).index, 0);
+  EXPECT_EQ(choose_push_face(object, {0.05, 0.05}, initial_push_direction_rad({0, 0}, {0.05, 0.1})).index, 3);
+  EXPECT_EQ(choose_push_face(object, {0.05, 0.05}, initial_push_direction_rad({0, 0}, {0.05, -0.1})).index, 1);
+}
+
+TEST(PushFace, AnOctagonIsPushedOnTheFaceTowardTheTarget) {
+  const PushFace f = choose_push_face({0.27, 0.07, 0}, {0.0554, 0.0554, 8},
+                                      initial_push_direction_rad({0.27, 0.07}, {0.38, 0.0}));
+  EXPECT_NEAR(wrap_angle(f.outward_normal_rad - deg_to_rad(135)), 0, 1e-12);
 }
 
 TEST(PushFace, FaceAwayFromTheTargetInEachQuadrant) {

@@ -52,3 +52,10 @@ TEST(TargetAlignment, TargetLeftMovesRight) {
   // Error is wrapped: bearing 179° against reference -179° is a -2° error.
   EXPECT_NEAR(align.update(deg_to_rad(179), deg_to_rad(-179), 1.0), 0.01 * deg_to_rad(2), 1e-12);
 }
+
+TEST(TargetAlignment, LateralMoveHoldsTheOffset) {
+  EXPECT_NEAR(lateral_move_to_offset_m(0.006, 0.002, 0.01), 0.004, 1e-12);
+  // The desired offset is kept on the face.
+  EXPECT_NEAR(lateral_move_to_offset_m(-0.03, 0.0, 0.01), -0.01, 1e-12);
+  EXPECT_NEAR(lateral_move_to_offset_m(0.0, 0.005, 0.01), -0.005, 1e-12);
+}
