@@ -8,7 +8,7 @@
   <BehaviorTree ID="BoxPacking">
     <Sequence>
       <SubTree ID="PackObject" name="PackCuboid" look_from="250;-90;250;0" stage2_target="300;-65;0" stage3_target="{cuboid_target}"/>
-      <SubTree ID="PackObject" name="PackHexagon" look_from="230;0;250;0" stage2_target="300;0;0" stage3_target="{hexagon_target}"/>
+      <SubTree ID="PackObject" name="PackHexagon" look_from="270;0;250;0" stage2_target="300;0;0" stage3_target="{hexagon_target}"/>
       <SubTree ID="PackObject" name="PackOctagon" look_from="250;90;250;0" stage2_target="300;65;0" stage3_target="{octagon_target}"/>
     </Sequence>
   </BehaviorTree>

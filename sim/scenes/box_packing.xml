@@ -6,7 +6,7 @@
   <Catalogue path="../objects.xml"/>
   <Table x_min_mm="40" x_max_mm="520" y_min_mm="-260" y_max_mm="260" friction="0.5" colour="#d7dbdd"/>
   <Object type="cuboid"  x_mm="245..255" y_mm="-95..-85" theta_deg="-15..15"/>
-  <Object type="hexagon" x_mm="225..235" y_mm="-5..5"    theta_deg="-15..15"/>
+  <Object type="hexagon" x_mm="265..275" y_mm="-5..5"    theta_deg="-15..15"/>
   <Object type="octagon" x_mm="245..255" y_mm="85..95"   theta_deg="-15..15"/>
   <Box name="box" pose="385;0;0" inner_x_mm="75" inner_y_mm="200" wall_mm="10" height_mm="40" opening="-x"/>
   <Target name="cuboid_slot"  pose="380;-65;0"/>
