@@ -9,6 +9,7 @@
 #include "control/termination.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
+#include "perception/tactile_estimator.hpp"
 
 namespace c2f::nodes {
 
@@ -18,9 +19,9 @@ bt::PortsList PushStage2::provided_ports() {
   p.insert(bt::input_port<double>("stop_short_mm", 0.0,
                                   "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
   p.insert(bt::input_port<geometry::Pose2>("start_estimate", "{object_estimate}",
-                                          "The object centre estimated by the previous push (mm)"));
+                                          "Where the object is: the previous push's estimate, or a Relocalise's pose (mm, deg)"));
   p.insert(bt::input_port<double>("reapproach_deg", 30.0,
-                                  "Re-approach the face opposite the line when the push must turn more than this (deg)"));
+                                  "Re-approach the face opposite the line when the push must turn more than this, or the sensor is off the object (deg)"));
   return p;
 }
 
@@ -33,10 +34,13 @@ std::string PushStage2::begin() {
     const double heading = robot().end_effector_pose().r_rad;
     direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_, size_.faces);
     const double turn = std::abs(geometry::wrap_angle(*direction_rad_ - heading));
-    // The estimate's orientation is the heading it was pushed with: the pushed face is square
-    // to it (its normal is the heading's opposite).
-    const geometry::Pose2 object{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)};
-    if (turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
+    // In contact, the estimate comes from the push that got here: the pushed face is square to
+    // the heading (its normal is the heading's opposite). Off the object (after a Relocalise),
+    // the estimate is a vision pose and its orientation a face normal.
+    const bool touching = perception::has_contact(robot().tactile_image(), perception::kDefaultContactThreshold);
+    const geometry::Pose2 object =
+        touching ? geometry::Pose2{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)} : *estimate;
+    if (!touching || turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
       start_approach(plan_for(object, *direction_rad_));
       set_pushed_face(object, *direction_rad_);
     } else {

@@ -83,6 +83,17 @@ TEST(PushStages, Stage2StopsOnTheTargetLine) {
   EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
 }
 
+TEST(PushStages, Stage2FromAVisionPoseApproachesTheFaceFirst) {
+  // The sensor starts off the object (as after a Relocalise), already heading along the push
+  // (-y): stage 2 must still go to the face opposite the line first, then push onto the line.
+  SkillHarness h(kScene, {0.30, 0.04, 0.0});
+  h.set("object_size", "50;50;50");
+  h.load("<Sequence><MoveTo pose=\"300;150;150;-90\"/>"
+         "<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\"/></Sequence>");
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
+}
+
 TEST(PushStages, Stage3ReachesTheTarget) {
   SkillHarness h(kScene, {0.33, 0.0, 0.0});
   h.set("object_pose", "330;0;0");
