@@ -9,7 +9,6 @@
 #include "control/termination.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
-#include "perception/tactile_estimator.hpp"
 
 namespace c2f::nodes {
 
@@ -34,10 +33,12 @@ std::string PushStage2::begin() {
     const double heading = robot().end_effector_pose().r_rad;
     direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_, size_.faces);
     const double turn = std::abs(geometry::wrap_angle(*direction_rad_ - heading));
-    // In contact, the estimate comes from the push that got here: the pushed face is square to
-    // the heading (its normal is the heading's opposite). Off the object (after a Relocalise),
-    // the estimate is a vision pose and its orientation a face normal.
-    const bool touching = perception::has_contact(robot().tactile_image(), perception::kDefaultContactThreshold);
+    // At push height, the estimate comes from the push that got here: the pushed face is square
+    // to the heading (its normal is the heading's opposite). Raised (after a Relocalise), the
+    // estimate is a vision pose and its orientation a face normal. Proprioception decides, not a
+    // tactile image, so the sensor's noise sequence is the same either way.
+    const double push_flange_z_m = push_height_m_ - robot().tactile_calibration().p_FlangeDomeCentre_m.z();
+    const bool touching = std::abs(robot().end_effector_pose().z_m - push_flange_z_m) < 0.01;
     const geometry::Pose2 object =
         touching ? geometry::Pose2{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)} : *estimate;
     if (!touching || turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
