@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "geometry/units.hpp"
 
@@ -28,9 +29,20 @@ bt::NodeStatus InitialPushPose::start() {
   params.safe_height_m = std::max(0.15, size.height_m + 0.1);
   params.dome_radius_m = calib.dome_radius_m;
   params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
-  const control::PushPlan plan = control::plan_initial_push(robot().end_effector_pose(), object, footprint(size),
-                                                            target.position(), params);
-  approach_ = FaceApproach(plan, {});
+  // The paper's face first; when its push pose is out of reach (an object close to the base),
+  // the next face that still pushes toward the target.
+  std::optional<control::PushPlan> chosen;
+  for (double direction : control::push_directions_toward(object, footprint(size), target.position())) {
+    const control::PushPlan plan =
+        control::plan_push(robot().end_effector_pose(), object, footprint(size), direction, params);
+    if (!chosen) chosen = plan;
+    if (context().workspace.reaches(plan.contact_pose) && context().workspace.reaches(plan.pre_contact_pose)) {
+      chosen = plan;
+      break;
+    }
+  }
+  if (!chosen) return fail("no face of the object pushes it toward the target");
+  approach_ = FaceApproach(*chosen, {});
   return running();
 }
 

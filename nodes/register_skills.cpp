@@ -31,6 +31,11 @@ std::string SkillWorkspace::check_target(const geometry::Pose2& p, double sensor
   return {};
 }
 
+bool SkillWorkspace::reaches(const geometry::Pose4& X_TableFlange) const {
+  const double r = std::hypot(X_TableFlange.x_m, X_TableFlange.y_m);
+  return r >= radius_min_m && r <= radius_max_m;
+}
+
 namespace {
 template <class T>
 void add(bt::Factory& f, const std::string& id, const std::shared_ptr<SkillContext>& ctx, const char* description) {

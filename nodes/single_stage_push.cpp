@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "control/target_alignment.hpp"
 #include "control/termination.hpp"
@@ -12,8 +14,8 @@ namespace c2f::nodes {
 
 bt::PortsList SingleStagePush::provided_ports() {
   bt::PortsList p = common_ports();
-  p.insert(bt::input_port<double>("tolerance_mm", 10.0,
-                                  "Stop when the end effector is this close to the target position (mm)"));
+  p.insert(bt::input_port<double>("tolerance_mm", 2.0,
+                                  "Stop when the estimated object centre is this close to the target position (mm)"));
   return p;
 }
 
@@ -21,15 +23,15 @@ std::string SingleStagePush::begin() {
   const double t_mm = get_input<double>("tolerance_mm");
   if (!(t_mm > 0)) return fmt::format("tolerance_mm = {}: must be > 0", t_mm);
   tolerance_m_ = geometry::mm_to_m(t_mm);
+  closest_m_ = std::numeric_limits<double>::infinity();
   return {};
 }
 
-bool SingleStagePush::done(const Eigen::Vector2d&, const PushReading& r) {
-  // The pusher's end effector is the tactile dome: its tip, where it meets the object.
-  const double radius = robot().tactile_calibration().dome_radius_m;
-  const Eigen::Vector2d tip = r.X_TableSensor.position() +
-                              radius * Eigen::Vector2d{std::cos(r.X_TableSensor.theta_rad), std::sin(r.X_TableSensor.theta_rad)};
-  return control::single_stage_done(tip, target_.position(), tolerance_m_);
+bool SingleStagePush::done(const Eigen::Vector2d& c, const PushReading&) {
+  const double distance_m = (c - target_.position()).norm();
+  if (control::stage1_passing_target(distance_m, closest_m_, 0.002)) return true;
+  closest_m_ = std::min(closest_m_, distance_m);
+  return control::single_stage_done(c, target_.position(), tolerance_m_);
 }
 
 double SingleStagePush::bearing(const Eigen::Vector2d&, const PushReading& r) {

@@ -19,6 +19,8 @@ struct SkillWorkspace {
 
   /// Empty when the object position `p` can be pushed to; otherwise why not (mm).
   std::string check_target(const geometry::Pose2& p, double sensor_reach_m) const;
+  /// Whether the flange at `X_TableFlange` lies within the arm's horizontal reach.
+  bool reaches(const geometry::Pose4& X_TableFlange) const;
 };
 
 struct SkillContext {

@@ -55,6 +55,8 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
   const double into_face = plan.face.outward_normal_rad + kPi;
   plan.heading_rad =
       X_TableFlange_now.r_rad + geometry::wrap_angle(into_face - X_TableFlange_now.r_rad);
+  // The wrist's r is limited to [-pi, pi]: past it, take the same heading the long way round.
+  if (std::abs(plan.heading_rad) > kPi) plan.heading_rad = geometry::wrap_angle(plan.heading_rad);
   const Eigen::Vector2d heading{std::cos(plan.heading_rad), std::sin(plan.heading_rad)};
   const Eigen::Vector2d p_FS = params.p_FlangeSensor_m.head<2>();
   const double flange_z = params.sensor_height_m - params.p_FlangeSensor_m.z();
@@ -75,6 +77,20 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
   travel.z_m = travel_z;
   plan.waypoints = {rise, travel, plan.pre_contact_pose};
   return plan;
+}
+
+std::vector<double> push_directions_toward(const geometry::Pose2& object, const Footprint& footprint,
+                                           const Eigen::Vector2d& p_target) {
+  const double direct = initial_push_direction_rad(object.position(), p_target);
+  if (footprint.faces == 0) return {direct};
+  std::vector<double> directions;
+  for (double normal : face_normals_rad(footprint, object.theta_rad)) {
+    const double push = geometry::wrap_angle(normal + kPi);
+    if (std::cos(push - direct) > 1e-9) directions.push_back(push);
+  }
+  std::stable_sort(directions.begin(), directions.end(),
+                   [direct](double a, double b) { return std::cos(a - direct) > std::cos(b - direct); });
+  return directions;
 }
 
 PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,

@@ -67,10 +67,17 @@ struct PushPlan {
 
 /// Plans the push of `object` along `push_direction_rad` from the arm's current pose.
 /// `heading_rad` is chosen equal to the end effector's r modulo 2 pi so the wrist turns at most
-/// half a turn.
+/// half a turn, unless that would leave r's range [-pi, pi] (then the wrist turns the other way).
 PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
                    const Footprint& footprint, double push_direction_rad,
                    const PushPlanParams& params);
+
+/// The push directions (rad) of the faces of `footprint` that advance the object toward
+/// `p_target` (within 90 deg of the direction to it), most direct first; for a round footprint
+/// only the direct one. The first is the paper's choice; the others are the fall-backs when its
+/// push pose is out of the arm's reach.
+std::vector<double> push_directions_toward(const geometry::Pose2& object, const Footprint& footprint,
+                                           const Eigen::Vector2d& p_target);
 
 /// plan_push of the face most opposed to the direction to `p_target` (initial_push_direction_rad).
 PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,

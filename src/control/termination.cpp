@@ -44,9 +44,9 @@ bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p
   return remaining_along_push_line(p_objectCentre, p_target, push_direction_rad) <= tolerance_m;
 }
 
-bool single_stage_done(const Eigen::Vector2d& p_endEffector, const Eigen::Vector2d& p_target,
+bool single_stage_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
                        double tolerance_m) {
-  return (p_endEffector - p_target).norm() <= tolerance_m;
+  return (p_objectCentre - p_target).norm() <= tolerance_m;
 }
 
 }  // namespace c2f::control

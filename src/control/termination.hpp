@@ -41,9 +41,9 @@ double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre,
 bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
                  double push_direction_rad, double tolerance_m);
 
-/// Single-stage pusher (the paper's baseline, Lloyd & Lepora): the end effector is within
-/// `tolerance_m` of the target position.
-bool single_stage_done(const Eigen::Vector2d& p_endEffector, const Eigen::Vector2d& p_target,
+/// Single-stage pusher (the paper's baseline, Lloyd & Lepora): the estimated object centre is
+/// within `tolerance_m` of the target position.
+bool single_stage_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
                        double tolerance_m);
 
 }  // namespace c2f::control

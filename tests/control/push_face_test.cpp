@@ -112,6 +112,25 @@ TEST(PushFace, PreContactDomeIsOutsideTheObject) {
 }
 
 TEST(PushFace, HeadingStaysNearTheCurrentWrist) {
-  const PushPlan plan = plan_push({0, 0, 0.1, deg_to_rad(350)}, {0.2, 0, 0}, {0.04, 0.04}, 0.0, {});
-  EXPECT_NEAR(plan.heading_rad, 2 * kPi, 1e-12);
+  // From r = 100 deg, pushing along 180 deg turns the wrist to +180, not to -180.
+  const PushPlan plan = plan_push({0, 0, 0.1, deg_to_rad(100)}, {0.2, 0, 0}, {0.04, 0.04}, kPi, {});
+  EXPECT_NEAR(plan.heading_rad, kPi, 1e-12);
+}
+
+TEST(PushFace, FallBackDirectionsStillAdvanceTowardTheTarget) {
+  // A square at 0 deg with the target ahead-left: +x first (the paper's face), then +y; never a
+  // face that pushes away from the target.
+  const std::vector<double> d = push_directions_toward({0.27, 0.0, 0.0}, {0.05, 0.05}, {0.38, 0.05});
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(wrap_angle(d[0]), 0.0, 1e-12);
+  EXPECT_NEAR(wrap_angle(d[1] - kPi / 2), 0.0, 1e-12);
+  // Round: only straight at the target.
+  EXPECT_EQ(push_directions_toward({0.27, 0.0, 0.0}, {0.07, 0.07, 0}, {0.38, 0.05}).size(), 1u);
+}
+
+TEST(PushFace, HeadingStaysWithinTheWristRange) {
+  // At r = 170 deg, pushing along -170 deg is 20 deg away through 180: r would be 190 deg, past
+  // the MG400's limit; the plan turns the wrist back through 0 instead.
+  const PushPlan plan = plan_push({0.3, 0, 0.1, deg_to_rad(170)}, {0.3, 0.0, 0}, {0.05, 0.05}, deg_to_rad(-170), {});
+  EXPECT_LE(std::abs(plan.heading_rad), kPi + 1e-12);
 }
