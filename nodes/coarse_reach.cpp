@@ -1,13 +1,22 @@
 #include "nodes/coarse_reach.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 #include "nodes/vision.hpp"
+#include "perception/round_outline.hpp"
 
 namespace c2f::nodes {
 
 using geometry::mm_to_m;
+
+namespace {
+/// The diameter (px) of the disc whose area is `sqrt_area_px`² (a round outline's size as the
+/// views store it, sqrt(area)): area = pi d² / 4.
+double round_outline_diameter_px(double sqrt_area_px) { return 2 * sqrt_area_px / std::sqrt(geometry::kPi); }
+}  // namespace
 
 bt::PortsList CoarseReach::provided_ports() {
   return {bt::input_port<geometry::Pose4>("look_from", "{look_from}", "Where the camera first looks from \"x;y;z;r\" (mm, deg); unset: from where the arm is"),
@@ -36,7 +45,8 @@ bt::NodeStatus CoarseReach::start() {
   look_z_m_ = look.z_m;
   bottleneck_z_m_ = mm_to_m(get_input<double>("bottleneck_height_mm"));
   converge_m_ = mm_to_m(get_input<double>("converge_mm"));
-  top_m_ = mm_to_m(get_input<double>("top_guess_mm"));
+  outline_height_m_ = mm_to_m(get_input<double>("top_guess_mm"));
+  sphere_radius_m_.reset();
   if (!(bottleneck_z_m_ < look_z_m_)) return fail("bottleneck_height_mm must be below look_from's z");
   views_.clear();
   last_.reset();
@@ -52,7 +62,7 @@ bt::NodeStatus CoarseReach::running() {
   if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
   std::string why;
   double size_px = 0;
-  const auto obs = observe_object(robot(), top_m_, &why, &size_px);
+  const auto obs = observe_object(robot(), outline_height_m_, &why, &size_px);
   if (!obs) return fail(why);
   const double z_cam = camera_height_m(robot().camera_calibration(), robot().end_effector_pose());
   switch (phase_) {
@@ -63,9 +73,17 @@ bt::NodeStatus CoarseReach::running() {
       return move_above(obs->pose.position(), bottleneck_z_m_, Phase::kAboveLow);
     case Phase::kAboveLow: {
       views_.push_back({z_cam, size_px});
-      if (auto h = perception::estimate_top_height_m(views_)) top_m_ = *h;
-      // Re-read this view with the measured top height.
-      const auto again = observe_object(robot(), top_m_, &why);
+      // A round outline may be a sphere's silhouette, which the disc model below reads several
+      // percent small and too high; a sphere resting on the table explains both views with one
+      // radius, and its outline is then read on the plane through its centre.
+      if (obs->faces == 0) sphere_radius_m_ = sphere_radius_m(robot().camera_calibration().intrinsics.fx_px);
+      if (sphere_radius_m_) {
+        outline_height_m_ = *sphere_radius_m_;
+      } else if (auto h = perception::estimate_top_height_m(views_)) {
+        outline_height_m_ = *h;
+      }
+      // Re-read this view with the measured outline height.
+      const auto again = observe_object(robot(), outline_height_m_, &why);
       if (!again) return fail(why);
       last_ = again;
       return move_above(again->pose.position(), bottleneck_z_m_, Phase::kRefine);
@@ -76,14 +94,25 @@ bt::NodeStatus CoarseReach::running() {
       if (moved > converge_m_ && ++iterations_ < 6) {
         return move_above(obs->pose.position(), bottleneck_z_m_, Phase::kRefine);
       }
+      const ObjectSize size = sphere_radius_m_
+                                  ? ObjectSize{2 * *sphere_radius_m_, 2 * *sphere_radius_m_, 2 * *sphere_radius_m_, 0}
+                                  : ObjectSize{obs->length_m, obs->width_m, outline_height_m_, obs->faces};
       set_output("object_pose", obs->pose);
-      set_output("object_size", ObjectSize{obs->length_m, obs->width_m, top_m_, obs->faces});
-      emit_localisation("coarse", obs->pose, obs->length_m, obs->width_m);
+      set_output("object_size", size);
+      emit_localisation("coarse", obs->pose, size.length_m, size.width_m);
       return succeed(fmt::format("object at {} size {}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
-                                 bt::StringConverter<ObjectSize>::to_string({obs->length_m, obs->width_m, top_m_, obs->faces})));
+                                 bt::StringConverter<ObjectSize>::to_string(size)));
     }
   }
   return fail("unreachable phase");
+}
+
+std::optional<double> CoarseReach::sphere_radius_m(double focal_px) const {
+  std::vector<perception::ApparentSize> diameters;
+  for (const perception::ApparentSize& v : views_) {
+    diameters.push_back({v.camera_height_m, round_outline_diameter_px(v.size_px)});
+  }
+  return perception::sphere_on_table_radius_m(diameters, focal_px);
 }
 
 }  // namespace c2f::nodes

@@ -9,8 +9,11 @@ namespace c2f::nodes {
 
 /// Coarse reach (paper §III.B): move the camera above `look_from`, then close the loop on the
 /// camera image: localise the object, move the camera above it, descend to the bottleneck height
-/// (the object's top height is estimated from the apparent size change during the descent), and
-/// repeat until the estimate moves less than `converge_mm`. Outputs the object's pose and size.
+/// (the object's top height is estimated from the apparent size change during the descent; a
+/// round outline whose two views one sphere resting on the table explains is measured as that
+/// sphere, perception/round_outline.hpp: size 2r x 2r, top 2r, read on the plane through its
+/// centre), and repeat until the estimate moves less than `converge_mm`. Outputs the object's
+/// pose and size.
 /// vision="geometric" localises with segmentation + minAreaRect (the learned models f/g are
 /// selected with vision="learned" once models/coarse_*.yml exist).
 class CoarseReach : public SkillNode {
@@ -25,9 +28,16 @@ class CoarseReach : public SkillNode {
  private:
   enum class Phase { kToLookFrom, kAboveHigh, kAboveLow, kRefine };
   bt::NodeStatus move_above(const Eigen::Vector2d& p, double z_m, Phase next);
+  /// The radius (m) of a sphere on the table that explains `views_` (camera on the vertical
+  /// through its centre, focal length `focal_px`), or nullopt (perception::sphere_on_table_radius_m).
+  std::optional<double> sphere_radius_m(double focal_px) const;
   Phase phase_ = Phase::kToLookFrom;
   WaypointMotion motion_;
-  double look_z_m_ = 0.25, bottleneck_z_m_ = 0.17, converge_m_ = 0.001, top_m_ = 0.05;
+  /// outline_height_m_: the plane (m above the table) the outline is read on: the top of a prism
+  /// or cylinder, the centre of a sphere.
+  double look_z_m_ = 0.25, bottleneck_z_m_ = 0.17, converge_m_ = 0.001, outline_height_m_ = 0.05;
+  /// Set when the descent's views were recognised as a sphere resting on the table.
+  std::optional<double> sphere_radius_m_;
   std::vector<perception::ApparentSize> views_;
   std::optional<perception::ObjectObservation> last_;
   int iterations_ = 0;

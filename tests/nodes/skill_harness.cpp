@@ -4,8 +4,10 @@ namespace c2f::nodes::testing {
 
 std::string source_path(const std::string& relative) { return std::string(C2F_SOURCE_DIR) + "/" + relative; }
 
-SkillHarness::SkillHarness(const std::string& scene_relative, const geometry::Pose2& object_pose, std::uint64_t seed) {
+SkillHarness::SkillHarness(const std::string& scene_relative, const geometry::Pose2& object_pose, std::uint64_t seed,
+                           const std::string& object_type) {
   sim::Scene scene = sim::load_scene(source_path(scene_relative));
+  if (!object_type.empty()) sim::set_object_type(scene, 0, object_type);
   std::vector<sim::PlacedObject> objects = sim::sample_objects(scene, seed);
   objects.resize(1);
   objects[0].pose = object_pose;

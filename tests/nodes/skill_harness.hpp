@@ -16,8 +16,10 @@ std::string source_path(const std::string& relative);
 
 class SkillHarness {
  public:
-  /// `object_pose`: where to put the scene's first object (ground truth).
-  SkillHarness(const std::string& scene_relative, const geometry::Pose2& object_pose, std::uint64_t seed = 1);
+  /// `object_pose`: where to put the scene's first object (ground truth); `object_type`: a
+  /// catalogue name to put there instead of the scene's (empty: the scene's).
+  SkillHarness(const std::string& scene_relative, const geometry::Pose2& object_pose, std::uint64_t seed = 1,
+               const std::string& object_type = "");
 
   /// Loads `body` (the XML inside <BehaviorTree ID="T">) with the skills registered.
   void load(const std::string& body);
