@@ -60,6 +60,11 @@ std::string PushSkill::summary(const Eigen::Vector2d& c) const {
                      pusher_ ? pusher_->steps() : 0);
 }
 
+void PushSkill::finish_without_pushing(const Eigen::Vector2d& p_centre) {
+  last_centre_ = p_centre;
+  phase_ = Phase::kBackingOff;  // nothing to back off from: running() reports success at once
+}
+
 void PushSkill::start_approach(const control::PushPlan& plan) {
   approach_ = FaceApproach(plan, {});
   phase_ = Phase::kApproaching;

@@ -25,6 +25,9 @@ class PushSkill : public SkillNode {
  protected:
   /// Called after the common ports are read: return a failure reason, or empty to push.
   virtual std::string begin() { return {}; }
+  /// Makes the skill succeed without pushing: the object (centre `p_centre`) is already where the
+  /// stage would leave it. Call from begin().
+  void finish_without_pushing(const Eigen::Vector2d& p_centre);
   /// Makes the skill first move the sensor onto the face `plan` names (FaceApproach) before
   /// pushing. Call from begin().
   void start_approach(const control::PushPlan& plan);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "control/target_alignment.hpp"
 #include "control/termination.hpp"
@@ -42,7 +43,19 @@ std::string PushStage2::begin() {
     const geometry::Pose2 object =
         touching ? geometry::Pose2{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)} : *estimate;
     if (!touching || turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
-      start_approach(plan_for(object, *direction_rad_));
+      // The best direction whose push poses the arm reaches (a hexagon at the target's x can be
+      // pushed from either side; one of them may be past the arm's outer reach).
+      std::optional<control::PushPlan> chosen;
+      for (double d : control::stage2_push_directions_rad(estimate->position(), target_, size_.faces)) {
+        const control::PushPlan plan = plan_for(object, d);
+        if (!chosen) chosen = plan, direction_rad_ = d;
+        if (context().workspace.reaches(plan.contact_pose) && context().workspace.reaches(plan.pre_contact_pose)) {
+          chosen = plan;
+          direction_rad_ = d;
+          break;
+        }
+      }
+      start_approach(*chosen);
       set_pushed_face(object, *direction_rad_);
     } else {
       continue_from_centre(estimate->position());

@@ -15,6 +15,8 @@ namespace c2f::nodes {
 bt::PortsList PushStage3::provided_ports() {
   bt::PortsList p = common_ports();
   p.insert(bt::input_port<double>("tolerance_mm", 0.5, "Stage 3 ends this close to the target along the line (mm)"));
+  p.insert(bt::input_port<double>("overshoot_mm", 5.0,
+                                  "An object already past the target by less than this is left alone, not pushed back from the far side (mm)"));
   return p;
 }
 
@@ -22,10 +24,17 @@ std::string PushStage3::begin() {
   const double t_mm = get_input<double>("tolerance_mm");
   if (!(t_mm > 0)) return fmt::format("tolerance_mm = {}: must be > 0", t_mm);
   tolerance_m_ = geometry::mm_to_m(t_mm);
+  const double overshoot_mm = get_input<double>("overshoot_mm");
+  if (!(overshoot_mm >= 0)) return fmt::format("overshoot_mm = {}: must be >= 0", overshoot_mm);
   const geometry::Pose2 object = get_input<geometry::Pose2>("object_pose");
   const Eigen::Vector2d u{std::cos(target_.theta_rad), std::sin(target_.theta_rad)};
-  direction_rad_ = u.dot(target_.position() - object.position()) >= 0 ? target_.theta_rad
-                                                                       : geometry::wrap_angle(target_.theta_rad + geometry::kPi);
+  const double to_go_m = u.dot(target_.position() - object.position());
+  if (to_go_m <= tolerance_m_ && to_go_m > -geometry::mm_to_m(overshoot_mm)) {
+    // Pushing back would mean the far side, often out of the arm's reach, for a millimetre or two.
+    finish_without_pushing(object.position());
+    return {};
+  }
+  direction_rad_ = to_go_m >= 0 ? target_.theta_rad : geometry::wrap_angle(target_.theta_rad + geometry::kPi);
   start_approach(plan_for(object, direction_rad_));
   set_pushed_face(object, direction_rad_);
   return {};

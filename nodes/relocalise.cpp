@@ -61,7 +61,8 @@ bt::PortsList ObjectAtPose::provided_ports() {
   return {bt::input_port<geometry::Pose2>("target", "Target object pose (mm, mm, deg)"),
           bt::input_port<double>("tolerance_mm", 3.0, "Largest position error in x and in y (mm)"),
           bt::input_port<double>("tolerance_deg", 2.0, "Largest orientation error (deg)"),
-          bt::input_port<double>("symmetry_deg", 90.0, "Orientation is compared modulo this (deg); 0: not compared"),
+          bt::input_port<double>("symmetry_deg", -1.0,
+                                 "Orientation is compared modulo this (deg); 0: not compared; -1: from the faces vision saw (360/faces, round: not compared)"),
           bt::input_port<double>("height_mm", 170.0, "End-effector height for the look (mm)"),
           bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size (mm): its height is used"),
           bt::output_port<geometry::Pose2>("object_pose", "{object_pose}", "Object pose seen (mm, mm, deg)")};
@@ -93,7 +94,8 @@ bt::NodeStatus ObjectAtPose::running() {
   emit_localisation("check", obs->pose, obs->length_m, obs->width_m);
   const double ex = geometry::m_to_mm(obs->pose.x_m - target_.x_m);
   const double ey = geometry::m_to_mm(obs->pose.y_m - target_.y_m);
-  const double sym = get_input<double>("symmetry_deg");
+  const double sym_port = get_input<double>("symmetry_deg");
+  const double sym = sym_port >= 0 ? sym_port : (obs->faces >= 3 ? 360.0 / obs->faces : 0.0);
   const double et = sym > 0 ? geometry::rad_to_deg(geometry::wrap_to_period(obs->pose.theta_rad - target_.theta_rad,
                                                                             geometry::deg_to_rad(sym)))
                             : 0.0;

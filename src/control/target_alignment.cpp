@@ -18,29 +18,37 @@ double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double dir
   return geometry::wrap_angle(direction_rad - X_TableSensor.theta_rad);
 }
 
-double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
-                                 const geometry::Pose2& target, int faces) {
+std::vector<double> stage2_push_directions_rad(const Eigen::Vector2d& p_Table_objectCentre,
+                                               const geometry::Pose2& target, int faces) {
   const int n = faces >= 3 ? faces : 4;
   const Eigen::Vector2d along{std::cos(target.theta_rad), std::sin(target.theta_rad)};
   const Eigen::Vector2d normal{-std::sin(target.theta_rad), std::cos(target.theta_rad)};
   const Eigen::Vector2d to_target = target.position() - p_Table_objectCentre;
   const double toward_line = normal.dot(to_target) >= 0 ? 1.0 : -1.0;
   const double toward_target = along.dot(to_target) >= 0 ? 1.0 : -1.0;
-  double best = 0, best_directness = -2, best_progress = -2;
+  struct Candidate {
+    double direction, directness, progress;
+  };
+  std::vector<Candidate> candidates;
   for (int k = 0; k < n; ++k) {
     // Pushing the face whose outward normal is -d (at the target orientation) moves along d.
     const double d = geometry::wrap_angle(target.theta_rad + geometry::kPi + 2 * geometry::kPi * k / n);
     const Eigen::Vector2d u{std::cos(d), std::sin(d)};
     const double directness = toward_line * normal.dot(u);
-    const double progress = toward_target * along.dot(u);
-    if (directness > best_directness + 1e-9 ||
-        (directness > best_directness - 1e-9 && progress > best_progress)) {
-      best = d;
-      best_directness = directness;
-      best_progress = progress;
-    }
+    if (directness > 1e-9) candidates.push_back({d, directness, toward_target * along.dot(u)});
   }
-  return best;
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (std::abs(a.directness - b.directness) > 1e-9) return a.directness > b.directness;
+    return a.progress > b.progress;
+  });
+  std::vector<double> directions;
+  for (const Candidate& c : candidates) directions.push_back(c.direction);
+  return directions;
+}
+
+double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
+                                 const geometry::Pose2& target, int faces) {
+  return stage2_push_directions_rad(p_Table_objectCentre, target, faces).front();
 }
 
 double lateral_move_to_offset_m(double desired_offset_m, double offset_m, double max_offset_m) {

@@ -3,6 +3,7 @@
 // turns toward the target. Bearings are angles about table z measured from the sensor's heading
 // x_S, in (-pi, pi]; positive = the target is to the left.
 #include <Eigen/Core>
+#include <vector>
 
 #include "control/pid.hpp"
 #include "geometry/pose.hpp"
@@ -28,6 +29,12 @@ double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double dir
 /// (0, round: treated as 4). When the centre is on the line, pushes toward +normal.
 double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
                                  const geometry::Pose2& target, int faces);
+
+/// Every push direction that closes on the line square to a face at the target orientation,
+/// best first (stage2_push_direction_rad is the first): the fall-backs when a push pose is out
+/// of the arm's reach. Never empty (a footprint always has a face whose push closes on the line).
+std::vector<double> stage2_push_directions_rad(const Eigen::Vector2d& p_Table_objectCentre,
+                                               const geometry::Pose2& target, int faces);
 
 /// PID on the bearing error (bearing - reference, wrapped) → the contact offset along the face
 /// to hold (m, along y_S). Pushing to the right of an object's centre turns it left (and the

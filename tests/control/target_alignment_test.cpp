@@ -59,3 +59,14 @@ TEST(TargetAlignment, LateralMoveHoldsTheOffset) {
   EXPECT_NEAR(lateral_move_to_offset_m(-0.03, 0.0, 0.01), -0.01, 1e-12);
   EXPECT_NEAR(lateral_move_to_offset_m(0.0, 0.005, 0.01), -0.005, 1e-12);
 }
+
+TEST(TargetAlignment, Stage2FallBackDirectionsAllCloseOnTheLine) {
+  const c2f::geometry::Pose2 target{1.0, 0.5, 0.0};
+  const std::vector<double> hexagon = stage2_push_directions_rad({0.8, 0.3}, target, 6);
+  ASSERT_EQ(hexagon.size(), 2u);
+  EXPECT_NEAR(hexagon[0], deg_to_rad(60), 1e-12);
+  EXPECT_NEAR(hexagon[1], deg_to_rad(120), 1e-12);
+  const std::vector<double> box = stage2_push_directions_rad({0.8, 0.3}, target, 4);
+  ASSERT_EQ(box.size(), 1u);
+  EXPECT_NEAR(box[0], kPi / 2, 1e-12);
+}
