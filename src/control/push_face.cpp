@@ -82,7 +82,16 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
 std::vector<double> push_directions_toward(const geometry::Pose2& object, const Footprint& footprint,
                                            const Eigen::Vector2d& p_target) {
   const double direct = initial_push_direction_rad(object.position(), p_target);
-  if (footprint.faces == 0) return {direct};
+  if (footprint.faces == 0) {
+    // Any point of a round outline is a face: straight at the target, then ever more obliquely
+    // (stage 1 steers the rest of the way).
+    std::vector<double> directions{direct};
+    for (double off_deg : {30.0, 60.0}) {
+      directions.push_back(geometry::wrap_angle(direct + geometry::deg_to_rad(off_deg)));
+      directions.push_back(geometry::wrap_angle(direct - geometry::deg_to_rad(off_deg)));
+    }
+    return directions;
+  }
   std::vector<double> directions;
   for (double normal : face_normals_rad(footprint, object.theta_rad)) {
     const double push = geometry::wrap_angle(normal + kPi);

@@ -74,7 +74,7 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
 
 /// The push directions (rad) of the faces of `footprint` that advance the object toward
 /// `p_target` (within 90 deg of the direction to it), most direct first; for a round footprint
-/// only the direct one. The first is the paper's choice; the others are the fall-backs when its
+/// the direct one, then 30 and 60 deg either side of it. The first is the paper's choice; the others are the fall-backs when its
 /// push pose is out of the arm's reach.
 std::vector<double> push_directions_toward(const geometry::Pose2& object, const Footprint& footprint,
                                            const Eigen::Vector2d& p_target);

@@ -124,8 +124,12 @@ TEST(PushFace, FallBackDirectionsStillAdvanceTowardTheTarget) {
   ASSERT_EQ(d.size(), 2u);
   EXPECT_NEAR(wrap_angle(d[0]), 0.0, 1e-12);
   EXPECT_NEAR(wrap_angle(d[1] - kPi / 2), 0.0, 1e-12);
-  // Round: only straight at the target.
-  EXPECT_EQ(push_directions_toward({0.27, 0.0, 0.0}, {0.07, 0.07, 0}, {0.38, 0.05}).size(), 1u);
+  // Round: straight at the target first, then 30 and 60 deg either side.
+  const std::vector<double> round = push_directions_toward({0.27, 0.0, 0.0}, {0.07, 0.07, 0}, {0.38, 0.0});
+  ASSERT_EQ(round.size(), 5u);
+  EXPECT_NEAR(round[0], 0.0, 1e-12);
+  EXPECT_NEAR(round[1], deg_to_rad(30), 1e-12);
+  EXPECT_NEAR(round[4], deg_to_rad(-60), 1e-12);
 }
 
 TEST(PushFace, HeadingStaysWithinTheWristRange) {
