@@ -6,6 +6,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 #include "nodes/vision.hpp"
+#include "perception/model_error.hpp"
 #include "perception/round_outline.hpp"
 
 namespace c2f::nodes {
@@ -37,11 +38,20 @@ bt::NodeStatus CoarseReach::move_above(const Eigen::Vector2d& p, double z_m, Pha
 
 bt::NodeStatus CoarseReach::start() {
   const std::string vision = get_input<std::string>("vision");
-  if (vision != "geometric") {
-    return fail(fmt::format("vision = '{}': only 'geometric' is available (no coarse models in {})", vision,
-                            context().models_dir));
+  learned_.reset();
+  if (vision != "geometric" && vision != "learned") {
+    return fail(fmt::format("vision = '{}': must be 'geometric' or 'learned'", vision));
   }
   const geometry::Pose4 look = try_get_input<geometry::Pose4>("look_from").value_or(robot().end_effector_pose());
+  if (vision == "learned") {
+    try {
+      learned_ = std::make_unique<LearnedCoarseLoop>(context().models_dir);
+    } catch (const perception::ModelError& e) {
+      return fail(fmt::format("vision = 'learned': {}", e.what()));
+    }
+    learned_->start(look);
+    return running_learned();
+  }
   look_z_m_ = look.z_m;
   bottleneck_z_m_ = mm_to_m(get_input<double>("bottleneck_height_mm"));
   converge_m_ = mm_to_m(get_input<double>("converge_mm"));
@@ -56,7 +66,24 @@ bt::NodeStatus CoarseReach::start() {
   return running();
 }
 
+bt::NodeStatus CoarseReach::running_learned() {
+  switch (learned_->update(robot())) {
+    case LearnedCoarseLoop::State::kMoving: return bt::NodeStatus::kRunning;
+    case LearnedCoarseLoop::State::kFailed: return fail(learned_->failure());
+    case LearnedCoarseLoop::State::kDone: break;
+  }
+  const perception::CoarseResult& r = learned_->result();
+  const ObjectSize size = learned_object_size(r);
+  set_output("object_pose", r.object.pose);
+  set_output("object_size", size);
+  emit_localisation("coarse", r.object.pose, size.length_m, size.width_m);
+  return succeed(fmt::format("object at {} size {} (learned: {} f and {} g steps)",
+                             bt::StringConverter<geometry::Pose2>::to_string(r.object.pose),
+                             bt::StringConverter<ObjectSize>::to_string(size), r.f_steps, r.g_steps));
+}
+
 bt::NodeStatus CoarseReach::running() {
+  if (learned_) return running_learned();
   const WaypointMotion::State s = motion_.update(robot());
   if (s == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
   if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;

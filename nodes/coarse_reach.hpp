@@ -1,6 +1,8 @@
 #pragma once
+#include <memory>
 #include <vector>
 
+#include "nodes/learned_coarse_loop.hpp"
 #include "nodes/skill_node.hpp"
 #include "nodes/waypoint_motion.hpp"
 #include "perception/localisation.hpp"
@@ -14,8 +16,11 @@ namespace c2f::nodes {
 /// sphere, perception/round_outline.hpp: size 2r x 2r, top 2r, read on the plane through its
 /// centre), and repeat until the estimate moves less than `converge_mm`. Outputs the object's
 /// pose and size.
-/// vision="geometric" localises with segmentation + minAreaRect (the learned models f/g are
-/// selected with vision="learned" once models/coarse_*.yml exist).
+/// vision="geometric" localises with segmentation + minAreaRect as above. vision="learned" closes
+/// the loop with the coarse models f and g instead (LearnedCoarseLoop, loaded from
+/// context().models_dir at every start; a missing or corrupt file fails the skill naming it): it
+/// ends at the bottleneck the camera measured on plane G, so bottleneck_height_mm, converge_mm and
+/// top_guess_mm do not apply.
 class CoarseReach : public SkillNode {
  public:
   using SkillNode::SkillNode;
@@ -27,6 +32,7 @@ class CoarseReach : public SkillNode {
 
  private:
   enum class Phase { kToLookFrom, kAboveHigh, kAboveLow, kRefine };
+  bt::NodeStatus running_learned();
   bt::NodeStatus move_above(const Eigen::Vector2d& p, double z_m, Phase next);
   /// The radius (m) of a sphere on the table that explains `views_` (camera on the vertical
   /// through its centre, focal length `focal_px`), or nullopt (perception::sphere_on_table_radius_m).
@@ -41,6 +47,8 @@ class CoarseReach : public SkillNode {
   std::vector<perception::ApparentSize> views_;
   std::optional<perception::ObjectObservation> last_;
   int iterations_ = 0;
+  /// Set while vision="learned" runs.
+  std::unique_ptr<LearnedCoarseLoop> learned_;
 };
 
 }  // namespace c2f::nodes
