@@ -132,11 +132,21 @@ Database Database::open(const std::string& path, OpenMode mode, const OpenOption
   if (sqlite3_db_readonly(connection, "main") == 1) {
     throw DbError(fmt::format("{}: the database file is read-only; cannot log to it", path));
   }
-  database.configure_writer(options);
+  database.configure_writer(options, empty);
   return database;
 }
 
-void Database::configure_writer(const OpenOptions& options) {
+void Database::configure_writer(const OpenOptions& options, bool new_file) {
+  // An fsync on a busy disk takes from a millisecond to tens of them, and `c2f run` would pay
+  // them before its one trial. Creating a new file needs none: an empty file has nothing to
+  // lose, so its switch to WAL (page 1, through an in-memory rollback journal rather than a
+  // -journal file created and unlinked), the new WAL's header and the schema are written with
+  // synchronous=OFF. They become durable at the first checkpoint (at the latest when the
+  // connection closes), whose synchronous=NORMAL syncs the WAL and then the file; a power cut
+  // before it leaves at worst an empty file, which the next open creates afresh. Everything after the schema — every trial — is written at NORMAL. An
+  // existing file (e.g. rollback-journal, never written by c2f) is switched at SQLite's
+  // default synchronous=FULL and migrated at NORMAL.
+  if (new_file) execute("PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY");
   const std::string mode = [&] {
     try {
       return query_text("PRAGMA journal_mode = WAL");
@@ -147,6 +157,9 @@ void Database::configure_writer(const OpenOptions& options) {
   if (mode != "wal") {
     throw DbError(fmt::format("{}: cannot switch to WAL journaling (journal_mode is {})", path_, mode));
   }
+  // In WAL mode synchronous=NORMAL keeps every commit atomic and the file consistent even after
+  // a power cut (which may lose the latest commits, never part of one); kill -9 loses nothing.
+  if (!new_file) execute("PRAGMA synchronous = NORMAL");
   const int latest = latest_schema_version();
   const int target = options.target_version > 0 ? std::min(options.target_version, latest) : latest;
   const int begin = sqlite3_exec(connection_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr);

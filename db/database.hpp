@@ -55,7 +55,9 @@ class Database {
 
  private:
   Database(sqlite3* connection, std::string path, bool read_only);
-  void configure_writer(const OpenOptions& options);
+  /// Switches to WAL, sets synchronous=NORMAL and foreign keys, migrates. `new_file`: the file
+  /// was empty (nothing to protect while creating it).
+  void configure_writer(const OpenOptions& options, bool new_file);
   sqlite3* connection_ = nullptr;
   std::string path_;
   bool read_only_ = true;

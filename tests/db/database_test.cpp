@@ -70,6 +70,34 @@ TEST(Database, CreatesWithWalForeignKeysAndVersion) {
   EXPECT_EQ(database.integrity_check(), "ok");
 }
 
+// A new file is created at synchronous=OFF (nothing in it to protect); trials must not be.
+TEST(Database, WritersUseSynchronousNormalOnNewAndExistingFiles) {
+  ScratchDir dir;
+  const std::string path = dir.file("trials.db");
+  {
+    auto created = Database::open(path, OpenMode::kReadWrite);
+    EXPECT_EQ(created.query_text("PRAGMA synchronous"), "1");  // 1 = NORMAL
+  }
+  auto reopened = Database::open(path, OpenMode::kReadWrite);
+  EXPECT_EQ(reopened.query_text("PRAGMA synchronous"), "1");
+  EXPECT_EQ(reopened.schema_version(), latest_schema_version());
+  EXPECT_EQ(reopened.integrity_check(), "ok");
+}
+
+// The schema written at synchronous=OFF reaches the file itself when the writer closes: the
+// main file alone (no -wal beside it) holds the whole schema.
+TEST(Database, NewFileIsWholeWithoutItsWalAfterClose) {
+  ScratchDir dir;
+  const std::string path = dir.file("trials.db");
+  { auto database = Database::open(path, OpenMode::kReadWrite); }
+  EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
+  const std::string copy = dir.file("copy.db");
+  std::filesystem::copy_file(path, copy);
+  auto reader = Database::open(copy, OpenMode::kReadOnly);
+  EXPECT_EQ(reader.schema_version(), latest_schema_version());
+  EXPECT_EQ(reader.integrity_check(), "ok");
+}
+
 TEST(Database, ReopensAndReadsOnly) {
   ScratchDir dir;
   const std::string path = dir.file("trials.db");
