@@ -15,6 +15,7 @@
 #include "app/executor.hpp"
 #include "app/skill_event_rows.hpp"
 #include "app/trial_metrics.hpp"
+#include "app/trial_reason.hpp"
 #include "bt/console_logger.hpp"
 #include "bt/factory.hpp"
 #include "bt/load_error.hpp"
@@ -301,12 +302,7 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const double sim_s = robot->now_s();
 
-  std::string reason = error;
-  if (reason.empty() && !robot->fault().empty()) reason = "fault: " + robot->fault();
-  if (reason.empty() && result.status != bt::NodeStatus::kSuccess) {
-    reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : context->last_failure;
-    if (reason.empty()) reason = "the tree returned FAILURE";
-  }
+  const std::string reason = trial_reason(error, robot->fault(), result, context->last_failure);
 
   const auto boxes = box_interiors(scene.walls);
   std::vector<ObjectMetrics> metrics;

@@ -17,3 +17,9 @@ add_executable(skill_event_rows_test skill_event_rows_test.cpp ${PROJECT_SOURCE_
 target_include_directories(skill_event_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skill_event_rows_test PRIVATE c2f_nodes GTest::gtest_main)
 gtest_discover_tests(skill_event_rows_test)
+
+# The trial's reason line, linked from source.
+add_executable(trial_reason_test trial_reason_test.cpp ${PROJECT_SOURCE_DIR}/src/app/trial_reason.cpp)
+target_include_directories(trial_reason_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(trial_reason_test PRIVATE c2f_bt fmt::fmt GTest::gtest_main)
+gtest_discover_tests(trial_reason_test)

@@ -139,6 +139,18 @@ TEST(Failures, TargetOutsideTheWorkspaceFailsAtOnceWithTheReason) {
   }
 }
 
+TEST(Failures, ContactLostForGoodFailsTheSkillWithTheReason) {
+  // The sensor at push height, facing +x, 100 mm from the object: the pusher advances its 20 mm
+  // budget without touching anything, then gives up.
+  SkillHarness h(kScene, {0.30, 0.10, 0.0});
+  h.set("object_size", "50;50;50");
+  h.load("<Sequence><MoveTo pose=\"200;-60;70;0\"/><PushStage1 target=\"380;0;0\"/></Sequence>");
+  ASSERT_EQ(h.run(), NodeStatus::kFailure);
+  EXPECT_NE(h.context().last_failure.find("PushStage1: contact lost for good"), std::string::npos)
+      << h.context().last_failure;
+  EXPECT_FALSE(h.robot().is_moving());
+}
+
 TEST(Failures, WithoutARobotTheSkillFailsWithAReason) {
   bt::Factory factory;
   register_skills(factory, nullptr);

@@ -9,6 +9,7 @@
 
 #include "app/executor.hpp"
 #include "app/trial_metrics.hpp"
+#include "app/trial_reason.hpp"
 #include "bt/factory.hpp"
 #include "bt/load_error.hpp"
 #include "db/bt_observer.hpp"
@@ -242,14 +243,7 @@ TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const Tri
   const bool faulted = !error.empty() || !robot.fault().empty();
   const bool success = result.status == bt::NodeStatus::kSuccess && !faulted;
   r.status = success ? db::TrialStatus::kSuccess : faulted ? db::TrialStatus::kFault : db::TrialStatus::kFailure;
-  if (!error.empty()) {
-    r.reason = error;
-  } else if (!robot.fault().empty()) {
-    r.reason = "fault: " + robot.fault();
-  } else if (!success) {
-    r.reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : context->last_failure;
-    if (r.reason.empty()) r.reason = "the tree returned FAILURE";
-  }
+  if (!success) r.reason = trial_reason(error, robot.fault(), result, context->last_failure);
   r.sim_time_s = robot.now_s();
   r.ticks = result.ticks;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
