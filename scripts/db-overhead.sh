@@ -13,7 +13,8 @@
 # MODE fresh (default): every db run gets a new file, so it also pays for creating the file and
 # its schema. MODE append: one temp database, created by a run before the timed ones, that every
 # db run appends to, as `c2f run`'s default trials.db is used.
-# Exits 1 when either median-based overhead is above 5%, 2 on bad usage or a failed run.
+# Exits 1 when the trial clock's median overhead is above 5% (issue 6 compares wall_time_s);
+# the process line is information, not gated. Exits 2 on bad usage or a failed run.
 # Usage: scripts/db-overhead.sh [path/to/c2f] [N=20] [fresh|append]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -82,7 +83,7 @@ awk -v td="$trial_db_med" -v tdn="$trial_db_min" -v tn="$trial_no_med" -v tnn="$
   printf "%-8s %12.4f %12.4f %12.4f %12.4f %9.1f%% %9.1f%%\n", "trial", td, tn, tdn, tnn, tm, tmin
   printf "%-8s %12.4f %12.4f %12.4f %12.4f %9.1f%% %9.1f%%\n", "process", pd, pn, pdn, pnn, pm, pmin
   printf "(process overhead = (db - no-db process time) / no-db trial wall time)\n"
-  ok = tm <= lim && pm <= lim
-  printf "median overhead %s %g%%\n", ok ? "within" : "ABOVE", lim
+  ok = tm <= lim
+  printf "trial median overhead %s %g%%\n", ok ? "within" : "ABOVE", lim
   exit ok ? 0 : 1
 }'
