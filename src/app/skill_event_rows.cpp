@@ -20,10 +20,25 @@ std::optional<db::SkillEvent> SkillEventRows::row(const nodes::SkillEventRecord&
   if (e.skill == "PushStage3") row.stage = 3;
   const auto start = start_time_s_.find(e.node_path);
   row.start_time_s = start != start_time_s_.end() ? start->second : e.time_s;
+  if (start != start_time_s_.end()) start_time_s_.erase(start);
   row.end_time_s = e.time_s;
   row.result = e.kind;
   row.details = e.details;
   return row;
+}
+
+std::vector<db::SkillEvent> SkillEventRows::close_open() {
+  std::vector<db::SkillEvent> rows;
+  for (const auto& [path, start_s] : start_time_s_) {
+    db::SkillEvent row;
+    row.path = path;
+    row.skill = path.substr(path.rfind('/') + 1);
+    row.start_time_s = start_s;
+    row.result = "running";
+    rows.push_back(std::move(row));
+  }
+  start_time_s_.clear();
+  return rows;
 }
 
 db::Localisation localisation_row(const nodes::LocalisationRecord& l) {
@@ -44,8 +59,10 @@ db::Sample sample_row(const nodes::PushSampleRecord& s, const db::PlanarPoseMm& 
   row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
   row.object = object_mm;
   row.stage = s.stage;
-  row.contact_depth_mm = m_to_mm(s.contact_depth_m);
-  row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
+  if (s.in_contact) {
+    row.contact_depth_mm = m_to_mm(s.contact_depth_m);
+    row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
+  }
   return row;
 }
 

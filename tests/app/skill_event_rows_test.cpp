@@ -34,6 +34,20 @@ TEST(SkillEventRows, PairsEachEndWithItsNodesLastStart) {
   EXPECT_DOUBLE_EQ(orphan->start_time_s, 7.0);
 }
 
+TEST(SkillEventRows, SkillsStillRunningAtTheEndAreClosedOnce) {
+  SkillEventRows rows;
+  EXPECT_FALSE(rows.row(event(1.0, "Main/Seq/PushStage1", "PushStage1", "start")));
+  ASSERT_TRUE(rows.row(event(2.0, "Main/Seq/PushStage1", "PushStage1", "success")));
+  EXPECT_FALSE(rows.row(event(3.0, "Main/Seq/PushStage3", "PushStage3", "start")));
+  // PushStage1 ended, so only PushStage3 is still open.
+  const std::vector<db::SkillEvent> open = rows.close_open();
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(open[0].skill, "PushStage3");
+  EXPECT_EQ(open[0].result, "running");
+  EXPECT_DOUBLE_EQ(open[0].start_time_s, 3.0);
+  EXPECT_TRUE(rows.close_open().empty());
+}
+
 TEST(SkillEventRows, LocalisationAndSampleRowsInMillimetresAndDegrees) {
   nodes::LocalisationRecord l;
   l.time_s = 2.5;
@@ -54,6 +68,9 @@ TEST(SkillEventRows, LocalisationAndSampleRowsInMillimetresAndDegrees) {
   s.end_effector = {0.25, 0.01, 0.015, -1.5707963267948966};
   s.contact_depth_m = 0.002;
   s.contact_angle_rad = 0.1;
+  s.in_contact = false;
+  EXPECT_FALSE(sample_row(s, {1.0, 2.0, 3.0}).contact_depth_mm);  // NULL without contact
+  s.in_contact = true;
   const db::Sample sample = sample_row(s, {1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(sample.ee_x_mm, 250.0);
   EXPECT_DOUBLE_EQ(sample.ee_y_mm, 10.0);

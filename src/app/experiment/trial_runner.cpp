@@ -9,6 +9,7 @@
 
 #include "app/executor.hpp"
 #include "app/trial_metrics.hpp"
+#include "app/skill_event_rows.hpp"
 #include "app/trial_reason.hpp"
 #include "bt/factory.hpp"
 #include "bt/load_error.hpp"
@@ -35,31 +36,11 @@ class OutcomeRecorder final : public nodes::SkillEventSink, public bt::Transitio
   void on_transition(const bt::Transition& t) override { outcome_.transitions.push_back(db::to_row(t)); }
 
   void on_skill_event(const nodes::SkillEventRecord& e) override {
-    if (e.kind == "start") {
-      starts_[e.node_path] = e.time_s;
-      return;
-    }
-    db::SkillEvent row;
-    row.path = e.node_path;
-    row.skill = e.skill;
-    if (e.skill == "PushStage1") row.stage = 1;
-    if (e.skill == "PushStage2") row.stage = 2;
-    if (e.skill == "PushStage3") row.stage = 3;
-    const auto start = starts_.find(e.node_path);
-    row.start_time_s = start != starts_.end() ? start->second : e.time_s;
-    if (start != starts_.end()) starts_.erase(start);
-    row.end_time_s = e.time_s;
-    row.result = e.kind;
-    row.details = e.details;
-    outcome_.skill_events.push_back(std::move(row));
+    if (std::optional<db::SkillEvent> row = rows_.row(e)) outcome_.skill_events.push_back(std::move(*row));
   }
 
   void on_localisation(const nodes::LocalisationRecord& l) override {
-    db::Localisation row;
-    row.time_s = l.time_s;
-    row.kind = l.kind == "coarse" ? "coarse" : "relocalise";  // ObjectAtPose's "check" is a relocalisation
-    row.estimate_x_mm = m_to_mm(l.estimate.x_m);
-    row.estimate_y_mm = m_to_mm(l.estimate.y_m);
+    db::Localisation row = localisation_row(l);
     const geometry::Pose2 truth = robot_.world().object_pose(0);
     const auto period = metric_symmetry(robot_.world().object_spec(0));
     if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
@@ -72,38 +53,18 @@ class OutcomeRecorder final : public nodes::SkillEventSink, public bt::Transitio
 
   void on_push_sample(const nodes::PushSampleRecord& s) override {
     ++outcome_.result.pushes;
-    db::Sample row;
-    row.time_s = s.time_s;
-    row.ee_x_mm = m_to_mm(s.end_effector.x_m);
-    row.ee_y_mm = m_to_mm(s.end_effector.y_m);
-    row.ee_z_mm = m_to_mm(s.end_effector.z_m);
-    row.ee_r_deg = rad_to_deg(s.end_effector.r_rad);
-    row.object = to_mm(robot_.world().object_pose(0));
-    row.stage = s.stage;
-    if (s.in_contact) {
-      row.contact_depth_mm = m_to_mm(s.contact_depth_m);
-      row.contact_angle_deg = rad_to_deg(s.contact_angle_rad);
-    }
-    outcome_.samples.push_back(std::move(row));
+    outcome_.samples.push_back(sample_row(s, to_mm(robot_.world().object_pose(0))));
   }
 
   /// Skills still running when the trial ended.
   void close_open_skills() {
-    for (const auto& [path, start_s] : starts_) {
-      db::SkillEvent row;
-      row.path = path;
-      row.skill = path.substr(path.rfind('/') + 1);
-      row.start_time_s = start_s;
-      row.result = "running";
-      outcome_.skill_events.push_back(std::move(row));
-    }
-    starts_.clear();
+    for (db::SkillEvent& row : rows_.close_open()) outcome_.skill_events.push_back(std::move(row));
   }
 
  private:
   const sim::SimRobot& robot_;
   TrialOutcome& outcome_;
-  std::map<std::string, double> starts_;
+  SkillEventRows rows_;
 };
 
 std::shared_ptr<nodes::SkillContext> make_context(sim::SimRobot& robot, const sim::Scene& scene,
