@@ -21,8 +21,6 @@ using geometry::deg_to_rad;
 using geometry::m_to_mm;
 using geometry::rad_to_deg;
 
-constexpr const char* kScene = "sim/scenes/push_single.xml";
-
 struct LearnedCase {
   const char* object;
   /// Faces vision must report; the catalogue puts a face normal along the object's +x, so the

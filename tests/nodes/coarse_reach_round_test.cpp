@@ -16,8 +16,6 @@ using bt::NodeStatus;
 using geometry::deg_to_rad;
 using geometry::m_to_mm;
 
-constexpr const char* kScene = "sim/scenes/push_single.xml";
-
 struct RoundCase {
   const char* object;
   const char* look_from;

@@ -11,6 +11,9 @@
 
 namespace c2f::nodes::testing {
 
+/// The one-object scene the skill tests run in (relative to the repository root).
+inline constexpr const char* kScene = "sim/scenes/push_single.xml";
+
 /// The scene file under the source tree (e.g. "sim/scenes/push_single.xml").
 std::string source_path(const std::string& relative);
 

@@ -14,8 +14,6 @@ using bt::NodeStatus;
 using geometry::deg_to_rad;
 using geometry::mm_to_m;
 
-constexpr const char* kScene = "sim/scenes/push_single.xml";
-
 double distance_mm(const geometry::Pose2& a, const Eigen::Vector2d& b) { return 1e3 * (a.position() - b).norm(); }
 
 class CoarseReachFrom : public ::testing::TestWithParam<const char*> {};
