@@ -1,10 +1,10 @@
 #include "app/mg400_backend.hpp"
 
+#include "app/run_setup.hpp"
+
 #include <fmt/format.h>
 
 #include <chrono>
-#include <fstream>
-#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "app/executor.hpp"
+#include "app/run_setup.hpp"
 #include "app/skill_event_rows.hpp"
 #include "bt/console_logger.hpp"
 #include "bt/factory.hpp"
@@ -43,14 +44,6 @@ struct RobotFault {
   std::string reason;
 };
 
-db::PlanarPoseMm to_mm(const geometry::Pose2& p) { return {m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad)}; }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Skill events and pushing samples to the database. On the real cell there is no ground
 /// truth per sample: the sample's object pose is the skills' own estimate.
@@ -72,7 +65,7 @@ class Mg400Recorder final : public nodes::SkillEventSink {
 
   void on_push_sample(const nodes::PushSampleRecord& s) override {
     ++pushes_;
-    if (logger_ != nullptr) logger_->log_sample(sample_row(s, to_mm(s.object_estimate)));
+    if (logger_ != nullptr) logger_->log_sample(sample_row(s, pose_mm(s.object_estimate)));
   }
 
   std::int64_t pushes() const { return pushes_; }
@@ -209,48 +202,31 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
     return kExitTaskFailed;
   }
 
-  std::optional<db::Database> database;
-  std::unique_ptr<db::TrialLogger> logger;
+  std::optional<RunLog> log;
   if (!dbo.no_db) {
-    try {
-      database.emplace(db::Database::open(dbo.db_file, db::OpenMode::kReadWrite));
-      db::RunInfo run;
-      run.command = req.command_line;
-      run.tree_file = req.tree_file;
-      run.tree_xml = read_text(req.tree_file);
-      run.backend = "mg400";
-      logger = std::make_unique<db::TrialLogger>(*database, run);
-    } catch (const std::exception& e) {
-      throw SimBadInput{fmt::format("--db {}: {}", dbo.db_file, e.what())};
-    }
+    db::RunInfo run;
+    run.command = req.command_line;
+    run.tree_file = req.tree_file;
+    run.tree_xml = read_text(req.tree_file);
+    run.backend = "mg400";
+    log.emplace(dbo.db_file, run);
   }
+  db::TrialLogger* logger = log ? &log->logger() : nullptr;
 
   auto context = std::make_shared<nodes::SkillContext>();
   context->robot = robot.get();
   context->models_dir = find_data_file("models");
   context->workspace.radius_min_m = config.limits.radius_min_m;
   context->workspace.radius_max_m = config.limits.radius_max_m;
-  Mg400Recorder recorder(logger.get());
+  Mg400Recorder recorder(logger);
   context->events = &recorder;
 
   auto clock = std::make_shared<bt::ManualClock>(robot->now_s());
   bt::Factory factory;
   factory.set_clock(clock);
   nodes::register_skills(factory, context);
-  bt::Tree tree = [&] {
-    try {
-      return factory.create_tree_from_file(req.tree_file);
-    } catch (const bt::LoadError& e) {
-      throw SimBadInput{e.what()};
-    }
-  }();
-  for (const auto& [k, v] : req.sets) {
-    try {
-      tree.root_blackboard()->set_from_string(k, v);
-    } catch (const std::exception& e) {
-      throw SimBadInput{fmt::format("--set {}={}: {}", k, v, e.what())};
-    }
-  }
+  bt::Tree tree = load_run_tree(factory, req.tree_file);
+  write_blackboard(tree, req.sets, "--set");
   std::optional<geometry::Pose2> target;
   if (tree.root_blackboard()->get_entry("target")) {
     try {
@@ -266,8 +242,8 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
     db::TrialInfo info;
     info.method = dbo.method;
     info.object = "real";
-    if (auto p = truth.pose()) info.initial = to_mm(*p);
-    if (target) info.target = to_mm(*target);
+    if (auto p = truth.pose()) info.initial = pose_mm(*p);
+    if (target) info.target = pose_mm(*target);
     logger->begin_trial(info);
   }
   if (req.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(req.json ? stderr : stdout));
@@ -323,7 +299,7 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
 
   db::TrialResult r;
   if (final_pose) {
-    r.final_pose = to_mm(*final_pose);
+    r.final_pose = pose_mm(*final_pose);
     if (target) {
       r.error_x_mm = m_to_mm(final_pose->x_m - target->x_m);
       r.error_y_mm = m_to_mm(final_pose->y_m - target->y_m);

@@ -4,15 +4,14 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 #include <thread>
 
 #include "app/executor.hpp"
+#include "app/run_setup.hpp"
 #include "app/skill_event_rows.hpp"
 #include "app/trial_metrics.hpp"
 #include "app/trial_reason.hpp"
@@ -42,7 +41,6 @@ namespace {
 using geometry::m_to_mm;
 using geometry::rad_to_deg;
 
-db::PlanarPoseMm to_mm(const geometry::Pose2& p) { return {m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad)}; }
 
 /// The skills' events, with the ground truth the harness adds: kept for the picture and the
 /// database.
@@ -68,7 +66,7 @@ class Recorder final : public nodes::SkillEventSink {
     const geometry::Pose2 truth = robot_.world().object_pose(i);
     const auto period = metric_symmetry(robot_.world().object_spec(i));
     if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
-    row.truth = to_mm(truth);
+    row.truth = pose_mm(truth);
     if (auto e = geometry::symmetric_angle_error(l.estimate.theta_rad, truth.theta_rad, period)) {
       row.error_theta_deg = rad_to_deg(*e);
     }
@@ -80,7 +78,7 @@ class Recorder final : public nodes::SkillEventSink {
     const std::size_t i = nearest_object(s.object_estimate.position());
     const geometry::Pose2 truth = robot_.world().object_pose(i);
     trail_.push_back({i, truth.position(), s.stage});
-    if (logger_ != nullptr) logger_->log_sample(sample_row(s, to_mm(truth)));
+    if (logger_ != nullptr) logger_->log_sample(sample_row(s, pose_mm(truth)));
   }
 
   const std::vector<Point>& trail() const { return trail_; }
@@ -103,13 +101,6 @@ class Recorder final : public nodes::SkillEventSink {
   std::vector<Point> trail_;
   std::int64_t pushes_ = 0;
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Each object's target: the root blackboard's "<name>_target", else "target" for a scene with
 /// one object.
@@ -194,24 +185,19 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
   }
   auto robot = std::make_unique<sim::SimRobot>(scene, o.seed);
 
-  std::optional<db::Database> database;
-  std::unique_ptr<db::TrialLogger> logger;
+  std::optional<RunLog> log;
   if (!o.no_db) {
-    try {
-      database.emplace(db::Database::open(o.db_file, db::OpenMode::kReadWrite));
-      db::RunInfo run;
-      run.command = req.command_line;
-      run.tree_file = req.tree_file;
-      run.tree_xml = read_text(req.tree_file);
-      run.scene_file = o.scene_file;
-      run.scene_xml = read_text(o.scene_file);
-      run.backend = "sim";
-      run.seed = static_cast<std::int64_t>(o.seed);
-      logger = std::make_unique<db::TrialLogger>(*database, run);
-    } catch (const std::exception& e) {
-      throw SimBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
-    }
+    db::RunInfo run;
+    run.command = req.command_line;
+    run.tree_file = req.tree_file;
+    run.tree_xml = read_text(req.tree_file);
+    run.scene_file = o.scene_file;
+    run.scene_xml = read_text(o.scene_file);
+    run.backend = "sim";
+    run.seed = static_cast<std::int64_t>(o.seed);
+    log.emplace(o.db_file, run);
   }
+  db::TrialLogger* logger = log ? &log->logger() : nullptr;
 
   auto context = std::make_shared<nodes::SkillContext>();
   context->robot = robot.get();
@@ -222,29 +208,16 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
   context->workspace.y_max_m = scene.table.y_max_m;
   context->workspace.radius_min_m = robot->arm().workspace().radius_min_m;
   context->workspace.radius_max_m = robot->arm().workspace().radius_max_m;
-  Recorder recorder(*robot, logger.get());
+  Recorder recorder(*robot, logger);
   context->events = &recorder;
 
   auto clock = std::make_shared<bt::ManualClock>(robot->now_s());
   bt::Factory factory;
   factory.set_clock(clock);
   nodes::register_skills(factory, context);
-  bt::Tree tree = [&] {
-    try {
-      return factory.create_tree_from_file(req.tree_file);
-    } catch (const bt::LoadError& e) {
-      throw SimBadInput{e.what()};
-    }
-  }();
-  auto write = [&](const std::string& key, const std::string& value, const std::string& where) {
-    try {
-      tree.root_blackboard()->set_from_string(key, value);
-    } catch (const std::exception& e) {
-      throw SimBadInput{fmt::format("{} {}={}: {}", where, key, value, e.what())};
-    }
-  };
-  for (const auto& [k, v] : scene.blackboard) write(k, v, o.scene_file + ": <Blackboard>");
-  for (const auto& [k, v] : req.sets) write(k, v, "--set");
+  bt::Tree tree = load_run_tree(factory, req.tree_file);
+  write_blackboard(tree, scene.blackboard, o.scene_file + ": <Blackboard>");
+  write_blackboard(tree, req.sets, "--set");
 
   std::shared_ptr<db::BtTransitionLogger> observer;
   if (logger) {
@@ -257,9 +230,9 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
     info.seed = static_cast<std::int64_t>(o.seed);
     if (robot->world().object_count() >= 1) {
       for (const auto& v : robot->world().object_spec(0).footprint_m) info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
-      info.initial = to_mm(robot->world().object_pose(0));
+      info.initial = pose_mm(robot->world().object_pose(0));
       if (auto t = object_target(*tree.root_blackboard(), robot->world().object_name(0), robot->world().object_count())) {
-        info.target = to_mm(*t);
+        info.target = pose_mm(*t);
       }
     }
     logger->begin_trial(info);
@@ -320,7 +293,7 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
   }
   if (logger) {
     db::TrialResult r;
-    r.final_pose = to_mm(metrics.empty() ? geometry::Pose2{} : metrics[0].final_pose);
+    r.final_pose = pose_mm(metrics.empty() ? geometry::Pose2{} : metrics[0].final_pose);
     if (!metrics.empty()) {
       if (metrics[0].err_x_m) r.error_x_mm = m_to_mm(*metrics[0].err_x_m);
       if (metrics[0].err_y_m) r.error_y_mm = m_to_mm(*metrics[0].err_y_m);

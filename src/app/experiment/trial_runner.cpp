@@ -9,6 +9,7 @@
 
 #include "app/executor.hpp"
 #include "app/trial_metrics.hpp"
+#include "app/run_setup.hpp"
 #include "app/skill_event_rows.hpp"
 #include "app/trial_reason.hpp"
 #include "bt/factory.hpp"
@@ -25,7 +26,6 @@ namespace {
 using geometry::m_to_mm;
 using geometry::rad_to_deg;
 
-db::PlanarPoseMm to_mm(const geometry::Pose2& p) { return {m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad)}; }
 
 /// Buffers the skills' events as database rows, with the ground truth of object 0 (the
 /// protocol's scenes have one object to push).
@@ -44,7 +44,7 @@ class OutcomeRecorder final : public nodes::SkillEventSink, public bt::Transitio
     const geometry::Pose2 truth = robot_.world().object_pose(0);
     const auto period = metric_symmetry(robot_.world().object_spec(0));
     if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
-    row.truth = to_mm(truth);
+    row.truth = pose_mm(truth);
     if (auto e = geometry::symmetric_angle_error(l.estimate.theta_rad, truth.theta_rad, period)) {
       row.error_theta_deg = rad_to_deg(*e);
     }
@@ -53,7 +53,7 @@ class OutcomeRecorder final : public nodes::SkillEventSink, public bt::Transitio
 
   void on_push_sample(const nodes::PushSampleRecord& s) override {
     ++outcome_.result.pushes;
-    outcome_.samples.push_back(sample_row(s, to_mm(robot_.world().object_pose(0))));
+    outcome_.samples.push_back(sample_row(s, pose_mm(robot_.world().object_pose(0))));
   }
 
   /// Skills still running when the trial ended.
@@ -122,8 +122,8 @@ db::TrialInfo trial_info(const TrialSpec& spec, const sim::SimRobot& robot, cons
   }
   info.seed = static_cast<std::int64_t>(spec.seed);
   for (const auto& v : robot.world().object_spec(0).footprint_m) info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
-  info.initial = to_mm(robot.world().object_pose(0));
-  if (target) info.target = to_mm(*target);
+  info.initial = pose_mm(robot.world().object_pose(0));
+  if (target) info.target = pose_mm(*target);
   return info;
 }
 
@@ -197,7 +197,7 @@ TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const Tri
   db::TrialResult& r = out.result;
   const ObjectMetrics metrics =
       object_metrics(robot.world().object_name(0), object, robot.world().object_pose(0), target, {});
-  r.final_pose = to_mm(metrics.final_pose);
+  r.final_pose = pose_mm(metrics.final_pose);
   if (metrics.err_x_m) r.error_x_mm = m_to_mm(*metrics.err_x_m);
   if (metrics.err_y_m) r.error_y_mm = m_to_mm(*metrics.err_y_m);
   if (metrics.err_theta_rad) r.error_theta_deg = rad_to_deg(*metrics.err_theta_rad);

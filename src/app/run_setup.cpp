@@ -1,0 +1,50 @@
+#include "app/run_setup.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "bt/load_error.hpp"
+#include "geometry/units.hpp"
+
+namespace c2f::app {
+
+db::PlanarPoseMm pose_mm(const geometry::Pose2& p) {
+  return {geometry::m_to_mm(p.x_m), geometry::m_to_mm(p.y_m), geometry::rad_to_deg(p.theta_rad)};
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+RunLog::RunLog(const std::string& db_file, const db::RunInfo& run) try
+    : database_(db::Database::open(db_file, db::OpenMode::kReadWrite)),
+      logger_(std::make_unique<db::TrialLogger>(database_, run)) {
+} catch (const std::exception& e) {
+  throw SimBadInput{fmt::format("--db {}: {}", db_file, e.what())};
+}
+
+bt::Tree load_run_tree(bt::Factory& factory, const std::string& tree_file) {
+  try {
+    return factory.create_tree_from_file(tree_file);
+  } catch (const bt::LoadError& e) {
+    throw SimBadInput{e.what()};
+  }
+}
+
+void write_blackboard(bt::Tree& tree, const std::vector<std::pair<std::string, std::string>>& entries,
+                      const std::string& where) {
+  for (const auto& [key, value] : entries) {
+    try {
+      tree.root_blackboard()->set_from_string(key, value);
+    } catch (const std::exception& e) {
+      throw SimBadInput{fmt::format("{} {}={}: {}", where, key, value, e.what())};
+    }
+  }
+}
+
+}  // namespace c2f::app
