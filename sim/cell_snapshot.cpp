@@ -9,6 +9,15 @@ geometry::Pose2 ObjectState::planar() const {
   return {X_TableObject.translation().x(), X_TableObject.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
 }
 
+ObjectState resting_object(const ObjectSpec& spec, const geometry::Pose2& pose) {
+  ObjectState o;
+  o.name = spec.name;
+  o.spec = spec;
+  o.X_TableObject.translate(Eigen::Vector3d(pose.x_m, pose.y_m, 0));
+  o.X_TableObject.rotate(Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()));
+  return o;
+}
+
 ObjectSpec wall_spec(const Wall& w) {
   ObjectSpec s;
   s.name = w.name;

@@ -29,6 +29,9 @@ struct CellSnapshot {
   double dome_radius_m = 0.02;
 };
 
+/// `spec` resting on the table at the planar `pose` (its base on z = 0), named after its spec.
+ObjectState resting_object(const ObjectSpec& spec, const geometry::Pose2& pose);
+
 /// A wall as an object-like solid (box shape), for rendering and ray tests.
 ObjectSpec wall_spec(const Wall& wall);
 

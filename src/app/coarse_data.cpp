@@ -81,13 +81,7 @@ sim::CellSnapshot cell_with(const sim::Scene& scene, const sim::ObjectSpec& spec
                             const geometry::Pose2& pose) {
   sim::CellSnapshot cell;
   cell.table = scene.table;
-  sim::ObjectState o;
-  o.name = spec.name;
-  o.spec = spec;
-  o.X_TableObject = Eigen::Isometry3d::Identity();
-  o.X_TableObject.translate(Eigen::Vector3d(pose.x_m, pose.y_m, 0));
-  o.X_TableObject.rotate(Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()));
-  cell.objects.push_back(o);
+  cell.objects.push_back(sim::resting_object(spec, pose));
   return cell;
 }
 

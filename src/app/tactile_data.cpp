@@ -111,13 +111,7 @@ std::vector<TactileSample> make_tactile_samples(const sim::Scene& scene,
     cell.flange = flange;
     cell.X_TableSensor = X_TS;
     cell.dome_radius_m = R;
-    sim::ObjectState o;
-    o.name = spec.name;
-    o.spec = spec;
-    o.X_TableObject = Eigen::Isometry3d::Identity();
-    o.X_TableObject.translate(Eigen::Vector3d(pose.x_m, pose.y_m, 0));
-    o.X_TableObject.rotate(Eigen::AngleAxisd(pose.theta_rad, Eigen::Vector3d::UnitZ()));
-    cell.objects.push_back(o);
+    cell.objects.push_back(sim::resting_object(spec, pose));
 
     sim::TactileRenderOptions options{scene.tactile.resolution_px, R, scene.tactile.depth_full_scale_m,
                                       geometry::mm_to_m(0.04) * unit01(rng)};

@@ -23,6 +23,18 @@ CellSnapshot cell_with(const ObjectSpec& spec, const Eigen::Isometry3d& X_TO) {
   return cell;
 }
 
+TEST(CellSnapshot, RestingObjectSitsOnTheTableAtItsPlanarPose) {
+  ObjectSpec spec;
+  spec.name = "cube";
+  const ObjectState o = resting_object(spec, {0.3, -0.05, deg_to_rad(30)});
+  EXPECT_EQ(o.name, "cube");
+  EXPECT_NEAR(o.X_TableObject.translation().z(), 0.0, 1e-15);
+  const geometry::Pose2 p = o.planar();
+  EXPECT_NEAR(p.x_m, 0.3, 1e-12);
+  EXPECT_NEAR(p.y_m, -0.05, 1e-12);
+  EXPECT_NEAR(rad_to_deg(p.theta_rad), 30.0, 1e-9);
+}
+
 Eigen::Isometry3d planar(double x, double y, double theta) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translate(Eigen::Vector3d(x, y, 0));
