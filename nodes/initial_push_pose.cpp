@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <optional>
 
 #include "geometry/units.hpp"
+#include "nodes/push_planning.hpp"
 
 namespace c2f::nodes {
 
@@ -24,25 +24,15 @@ bt::NodeStatus InitialPushPose::start() {
   const robot::TactileCalibration calib = robot().tactile_calibration();
   const double reach = calib.p_FlangeDomeCentre_m.head<2>().norm() + calib.dome_radius_m + size.length_m / 2;
   if (const std::string w = context().workspace.check_target(target, reach); !w.empty()) return fail(w);
-  control::PushPlanParams params;
-  params.sensor_height_m = geometry::mm_to_m(get_input<double>("push_height_mm"));
-  params.safe_height_m = std::max(0.15, size.height_m + 0.1);
-  params.dome_radius_m = calib.dome_radius_m;
-  params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
+  const control::PushPlanParams params =
+      push_plan_params(calib, geometry::mm_to_m(get_input<double>("push_height_mm")), size.height_m);
   // The paper's face first; when its push pose is out of reach (an object close to the base),
   // the next face that still pushes toward the target.
-  std::optional<control::PushPlan> chosen;
-  for (double direction : control::push_directions_toward(object, footprint(size), target.position())) {
-    const control::PushPlan plan =
-        control::plan_push(robot().end_effector_pose(), object, footprint(size), direction, params);
-    if (!chosen) chosen = plan;
-    if (context().workspace.reaches(plan.contact_pose) && context().workspace.reaches(plan.pre_contact_pose)) {
-      chosen = plan;
-      break;
-    }
-  }
-  if (!chosen) return fail("no face of the object pushes it toward the target");
-  approach_ = FaceApproach(*chosen, {});
+  const std::vector<double> directions = control::push_directions_toward(object, footprint(size), target.position());
+  if (directions.empty()) return fail("no face of the object pushes it toward the target");
+  const ReachablePlan chosen = first_reachable_plan(robot().end_effector_pose(), object, footprint(size), directions,
+                                                    params, context().workspace);
+  approach_ = FaceApproach(chosen.plan, {});
   return running();
 }
 

@@ -7,6 +7,7 @@
 
 #include "control/object_centre.hpp"
 #include "control/push_face.hpp"
+#include "nodes/push_planning.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 
@@ -70,14 +71,12 @@ void PushSkill::start_approach(const control::PushPlan& plan) {
   phase_ = Phase::kApproaching;
 }
 
+control::PushPlanParams PushSkill::plan_params() const {
+  return push_plan_params(robot().tactile_calibration(), push_height_m_, size_.height_m);
+}
+
 control::PushPlan PushSkill::plan_for(const geometry::Pose2& object, double direction_rad) const {
-  const robot::TactileCalibration calib = robot().tactile_calibration();
-  control::PushPlanParams params;
-  params.sensor_height_m = push_height_m_;
-  params.safe_height_m = std::max(0.15, size_.height_m + 0.1);
-  params.dome_radius_m = calib.dome_radius_m;
-  params.p_FlangeSensor_m = calib.p_FlangeDomeCentre_m;
-  return control::plan_push(robot().end_effector_pose(), object, footprint(size_), direction_rad, params);
+  return control::plan_push(robot().end_effector_pose(), object, footprint(size_), direction_rad, plan_params());
 }
 
 bt::NodeStatus PushSkill::start() {

@@ -33,6 +33,8 @@ class PushSkill : public SkillNode {
   void start_approach(const control::PushPlan& plan);
   /// A plan to push `object` along `direction_rad` from the arm's current pose.
   control::PushPlan plan_for(const geometry::Pose2& object, double direction_rad) const;
+  /// The plan parameters at this skill's push height for this object.
+  control::PushPlanParams plan_params() const;
   /// The stage's termination test on the estimated centre.
   virtual bool done(const Eigen::Vector2d& p_centre, const PushReading& reading) = 0;
   /// The target bearing (rad) to drive to 0 from this reading.

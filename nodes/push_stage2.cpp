@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "control/target_alignment.hpp"
 #include "control/termination.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
+#include "nodes/push_planning.hpp"
 
 namespace c2f::nodes {
 
@@ -45,17 +45,12 @@ std::string PushStage2::begin() {
     if (!touching || turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
       // The best direction whose push poses the arm reaches (a hexagon at the target's x can be
       // pushed from either side; one of them may be past the arm's outer reach).
-      std::optional<control::PushPlan> chosen;
-      for (double d : control::stage2_push_directions_rad(estimate->position(), target_, size_.faces)) {
-        const control::PushPlan plan = plan_for(object, d);
-        if (!chosen) chosen = plan, direction_rad_ = d;
-        if (context().workspace.reaches(plan.contact_pose) && context().workspace.reaches(plan.pre_contact_pose)) {
-          chosen = plan;
-          direction_rad_ = d;
-          break;
-        }
-      }
-      start_approach(*chosen);
+      const ReachablePlan chosen = first_reachable_plan(
+          robot().end_effector_pose(), object, footprint(size_),
+          control::stage2_push_directions_rad(estimate->position(), target_, size_.faces), plan_params(),
+          context().workspace);
+      direction_rad_ = chosen.direction_rad;
+      start_approach(chosen.plan);
       set_pushed_face(object, *direction_rad_);
     } else {
       continue_from_centre(estimate->position());

@@ -102,11 +102,4 @@ std::vector<double> push_directions_toward(const geometry::Pose2& object, const 
   return directions;
 }
 
-PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                           const Footprint& footprint, const Eigen::Vector2d& p_target,
-                           const PushPlanParams& params) {
-  return plan_push(X_TableFlange_now, object, footprint,
-                   initial_push_direction_rad(object.position(), p_target), params);
-}
-
 }  // namespace c2f::control

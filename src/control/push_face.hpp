@@ -79,9 +79,4 @@ PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pos
 std::vector<double> push_directions_toward(const geometry::Pose2& object, const Footprint& footprint,
                                            const Eigen::Vector2d& p_target);
 
-/// plan_push of the face most opposed to the direction to `p_target` (initial_push_direction_rad).
-PushPlan plan_initial_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                           const Footprint& footprint, const Eigen::Vector2d& p_target,
-                           const PushPlanParams& params);
-
 }  // namespace c2f::control

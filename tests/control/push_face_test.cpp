@@ -77,7 +77,8 @@ TEST(PushFace, PlanPutsTheDomeTipOnTheFace) {
   params.p_FlangeSensor_m = {0.05, 0.0, -0.06};
   const c2f::geometry::Pose4 now{0.25, 0.1, 0.08, 0.0};
   const c2f::geometry::Pose2 object{0.3, 0.0, deg_to_rad(10)};
-  const PushPlan plan = plan_initial_push(now, object, {0.05, 0.05}, {0.3, 0.2}, params);
+  const PushPlan plan =
+      plan_push(now, object, {0.05, 0.05}, initial_push_direction_rad(object.position(), {0.3, 0.2}), params);
   // Target in +y: push the face whose normal is nearest -y, heading nearest +y.
   EXPECT_EQ(plan.face.index, 3);
   EXPECT_NEAR(plan.heading_rad, deg_to_rad(100), 1e-12);
