@@ -53,7 +53,6 @@ class PushSkill : public SkillNode {
   double push_height_m_ = 0.02;
   /// The estimated centre of the object for a reading in contact.
   Eigen::Vector2d centre_estimate(const PushReading& reading) const;
-  double half_extent_m() const { return half_extent_m_; }
   /// The face the sensor pushes: the one of the object at `object_pose` (or, without a pose,
   /// a rectangle showing its width) that is pushed along `push_direction_rad`. Sets the centre's
   /// distance behind the face and how far the contact may slide from the face's centre.

@@ -21,11 +21,10 @@ double signed_distance_to_target_line(const Eigen::Vector2d& p, const geometry::
 
 double remaining_to_target_line(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target,
                                 double push_direction_rad) {
-  const Eigen::Vector2d normal{-std::sin(target.theta_rad), std::cos(target.theta_rad)};
-  const Eigen::Vector2d u{std::cos(push_direction_rad), std::sin(push_direction_rad)};
-  const double closing = normal.dot(u);
+  // The signed distance falls by sin(push - theta) per metre pushed.
+  const double closing = std::sin(push_direction_rad - target.theta_rad);
   if (std::abs(closing) < 1e-6) return std::numeric_limits<double>::infinity();
-  return normal.dot(target.position() - p_objectCentre) / closing;
+  return -signed_distance_to_target_line(p_objectCentre, target) / closing;
 }
 
 bool stage2_done(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target,
