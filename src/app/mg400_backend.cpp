@@ -317,14 +317,7 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
   r.wall_time_s = wall_s;
   r.ticks = result.ticks;
   r.pushes = recorder.pushes();
-  if (logger) {
-    try {
-      logger->end_trial(r);
-      logger->finish_run(success ? db::RunStatus::kFinished : db::RunStatus::kFailed);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "warning: --db {}: {}\n", dbo.db_file, e.what());
-    }
-  }
+  if (log) log->finish(r, success);
 
   if (req.json) {
     nlohmann::ordered_json out;

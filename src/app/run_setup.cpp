@@ -22,10 +22,20 @@ std::string read_text(const std::string& path) {
 }
 
 RunLog::RunLog(const std::string& db_file, const db::RunInfo& run) try
-    : database_(db::Database::open(db_file, db::OpenMode::kReadWrite)),
+    : db_file_(db_file),
+      database_(db::Database::open(db_file, db::OpenMode::kReadWrite)),
       logger_(std::make_unique<db::TrialLogger>(database_, run)) {
 } catch (const std::exception& e) {
   throw SimBadInput{fmt::format("--db {}: {}", db_file, e.what())};
+}
+
+void RunLog::finish(const db::TrialResult& result, bool success) {
+  try {
+    logger_->end_trial(result);
+    logger_->finish_run(success ? db::RunStatus::kFinished : db::RunStatus::kFailed);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "warning: --db {}: {}\n", db_file_, e.what());
+  }
 }
 
 bt::Tree load_run_tree(bt::Factory& factory, const std::string& tree_file) {

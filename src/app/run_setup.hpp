@@ -31,8 +31,12 @@ class RunLog {
   RunLog& operator=(const RunLog&) = delete;
 
   db::TrialLogger& logger() { return *logger_; }
+  /// Ends the trial with `result` and the run as finished (`success`) or failed. A database error
+  /// here is a warning on stderr: the task has already run, and its outcome is printed anyway.
+  void finish(const db::TrialResult& result, bool success);
 
  private:
+  std::string db_file_;
   db::Database database_;
   std::unique_ptr<db::TrialLogger> logger_;
 };

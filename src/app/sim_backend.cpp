@@ -305,12 +305,7 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
     r.wall_time_s = wall_s;
     r.ticks = result.ticks;
     r.pushes = recorder.pushes();
-    try {
-      logger->end_trial(r);
-      logger->finish_run(success ? db::RunStatus::kFinished : db::RunStatus::kFailed);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "warning: --db {}: {}\n", o.db_file, e.what());
-    }
+    log->finish(r, success);
   }
 
   if (req.json) {
