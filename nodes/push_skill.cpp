@@ -53,7 +53,7 @@ void PushSkill::set_pushed_face(const std::optional<geometry::Pose2>& object_pos
   half_extent_m_ = face.half_extent_m;
   // Keep the dome's contact well inside the face (a round object: a third of its radius).
   const double max_offset = face.half_width_m > 0 ? 0.6 * face.half_width_m : 0.3 * face.half_extent_m;
-  pusher_->set_contact_offset_range(std::max(0.003, max_offset), steer_full_rad_);
+  pusher_->set_face(half_extent_m_, std::max(0.003, max_offset), steer_full_rad_);
 }
 
 std::string PushSkill::summary(const Eigen::Vector2d& c) const {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/object_centre.hpp"
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 
 namespace c2f::nodes {
@@ -17,11 +19,13 @@ void TactilePusher::reset() {
   alignment_.reset();
   lost_distance_m_ = 0;
   offset_m_ = 0;
+  last_face_normal_rad_.reset();
   steps_ = 0;
   last_time_s_ = -1;
 }
 
-void TactilePusher::set_contact_offset_range(double max_offset_m, double full_bearing_rad) {
+void TactilePusher::set_face(double half_extent_m, double max_offset_m, double full_bearing_rad) {
+  half_extent_m_ = half_extent_m;
   params_.max_contact_offset_m = max_offset_m;
   params_.alignment.kp = max_offset_m / full_bearing_rad;
   alignment_ = control::TargetAlignment(params_.alignment);
@@ -32,6 +36,16 @@ PushReading TactilePusher::sense(robot::Robot& robot) {
   PushReading r;
   r.X_TableSensor = control::sensor_pose(robot.end_effector_pose(), calib.p_FlangeDomeCentre_m.head<2>());
   r.contact = estimator_->estimate(robot.tactile_image(), calib);
+  if (r.contact.in_contact) {
+    const double normal = r.X_TableSensor.theta_rad + r.contact.angle_rad;
+    if (last_face_normal_rad_) {
+      const double centre_to_dome =
+          half_extent_m_ + calib.dome_radius_m - r.contact.depth_m * std::cos(r.contact.angle_rad);
+      offset_m_ = control::contact_offset_after_turn_m(offset_m_, centre_to_dome,
+                                                       geometry::wrap_angle(normal - *last_face_normal_rad_));
+    }
+    last_face_normal_rad_ = normal;
+  }
   return r;
 }
 

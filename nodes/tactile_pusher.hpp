@@ -50,14 +50,18 @@ class TactilePusher {
   /// Resets the PIDs, the contact-loss budget and the contact offset (call at the start of a
   /// push, with the sensor on the face's centre).
   void reset();
-  /// How far the contact lies from the face's centre along y_S (m): the sum of the sideways moves
-  /// made in contact since reset() or set_contact_offset_m().
+  /// How far the contact lies from the face's centre along y_S (m): the sideways moves made in
+  /// contact since reset() or set_contact_offset_m(), plus the slide of the face under the dome
+  /// as the object turns (control::contact_offset_after_turn_m, from the face normal's heading
+  /// change between readings).
   double contact_offset_m() const { return offset_m_; }
   void set_contact_offset_m(double offset_m) { offset_m_ = offset_m; }
-  /// Sets the largest contact offset and the target-alignment gain that reaches it at a bearing
-  /// of `full_bearing_rad`: a narrow face gets a proportionally gentler gain.
-  void set_contact_offset_range(double max_offset_m, double full_bearing_rad);
-  /// The current reading. Precondition: the arm is still.
+  /// Sets the pushed face: its distance from the object's centre (m, from vision), the largest
+  /// contact offset, and the target-alignment gain that reaches it at a bearing of
+  /// `full_bearing_rad` (a narrow face gets a proportionally gentler gain).
+  void set_face(double half_extent_m, double max_offset_m, double full_bearing_rad);
+  /// The current reading, and the contact offset brought up to date with the object's turn since
+  /// the last reading in contact. Precondition: the arm is still.
   PushReading sense(robot::Robot& robot);
   /// Commands the next move from `reading`, aiming the target bearing (measured from the sensor
   /// heading) at 0, with a forward step of at most `forward_limit_m`. Returns an error text when
@@ -74,6 +78,9 @@ class TactilePusher {
   control::TargetAlignment alignment_;
   double lost_distance_m_ = 0;
   double offset_m_ = 0;
+  double half_extent_m_ = 0;
+  /// The pushed face's inward normal (table frame, rad) at the last reading in contact.
+  std::optional<double> last_face_normal_rad_;
   int steps_ = 0;
   double last_time_s_ = -1;
 };

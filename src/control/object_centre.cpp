@@ -37,4 +37,9 @@ double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double do
   return left_tangent(X_TableSensor, contact_angle_rad).dot(centred - p_centre);
 }
 
+double contact_offset_after_turn_m(double offset_m, double centre_to_dome_m, double turn_rad) {
+  // The dome centre at (-L, o) in the face's (normal, tangent) frame, seen from the turned frame.
+  return offset_m * std::cos(turn_rad) + centre_to_dome_m * std::sin(turn_rad);
+}
+
 }  // namespace c2f::control

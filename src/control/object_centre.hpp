@@ -26,6 +26,14 @@ double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double do
                                  double contact_depth_m, double contact_angle_rad,
                                  double half_extent_m, const Eigen::Vector2d& p_centre);
 
+/// The contact offset o (see estimate_object_centre) after the object has turned by `turn_rad`
+/// (counter-clockwise: the change of the pushed face's normal in the table frame) about its centre
+/// while the dome centre, `centre_to_dome_m` from the object's centre along the face normal, held
+/// its place. Turning slides the face under the dome, by about that distance times the turn: a
+/// 12 deg turn of a 50 mm cube under a 20 mm dome moves the contact 9 mm along the face. Sideways
+/// moves of the sensor add to o separately; a sideways slide of the object itself is not seen.
+double contact_offset_after_turn_m(double offset_m, double centre_to_dome_m, double turn_rad);
+
 /// The contact point on the object's surface in the table frame (the foot of the dome centre on
 /// the face), same assumptions.
 Eigen::Vector2d estimate_contact_point(const geometry::Pose2& X_TableSensor, double dome_radius_m,

@@ -45,3 +45,27 @@ TEST(ObjectCentre, ContactOffsetAlongTheFace) {
   const Eigen::Vector2d d = estimate_object_centre(turned, 0.02, 0.001, 0.1, 0.03, -0.004);
   EXPECT_NEAR(contact_offset_for_centre(turned, 0.02, 0.001, 0.1, 0.03, d), -0.004, 1e-12);
 }
+
+TEST(ObjectCentre, TurnSlidesTheFaceUnderTheDome) {
+  // A 50 mm cube centred 45 mm ahead of a dome (R = 20 mm, face flat on it, contact 3 mm right of
+  // the face's centre) turns 12 deg counter-clockwise about its centre; the dome stays put. The
+  // reading after the turn: the face's normal at +12 deg from x_S and its distance from the dome
+  // centre; with the offset the function gives, the centre estimate must stay on the centre.
+  const double R = 0.02, half = 0.025, turn = c2f::geometry::deg_to_rad(12.0);
+  const c2f::geometry::Pose2 X_TableSensor{0.1, 0.05, 0.0};
+  const double offset_before = -0.003;
+  const Eigen::Vector2d centre = estimate_object_centre(X_TableSensor, R, 0.0, 0.0, half, offset_before);
+  // The dome centre relative to the object's centre, in the turned face frame (normal n', tangent t').
+  const Eigen::Vector2d n{std::cos(turn), std::sin(turn)}, t{-std::sin(turn), std::cos(turn)};
+  const Eigen::Vector2d dome = X_TableSensor.position() - centre;
+  const double face_distance = -n.dot(dome) - half;  // from the dome centre to the face plane
+  const double depth_along_x = (R - face_distance) / std::cos(turn);
+  const double offset_after = contact_offset_after_turn_m(offset_before, half + R, turn);
+  EXPECT_NEAR(offset_after, t.dot(dome), 1e-12);
+  const Eigen::Vector2d c = estimate_object_centre(X_TableSensor, R, depth_along_x, turn, half, offset_after);
+  EXPECT_NEAR(c.x(), centre.x(), 1e-9);
+  EXPECT_NEAR(c.y(), centre.y(), 1e-9);
+  // Without the turn's slide the estimate is off along the face by about (half + R) * turn.
+  const Eigen::Vector2d stale = estimate_object_centre(X_TableSensor, R, depth_along_x, turn, half, offset_before);
+  EXPECT_GT((stale - centre).norm(), 0.009);
+}
