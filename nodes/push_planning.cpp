@@ -20,9 +20,12 @@ ReachablePlan first_reachable_plan(const geometry::Pose4& X_TableFlange, const g
                                    const control::PushPlanParams& params, const SkillWorkspace& workspace) {
   if (directions.empty()) throw std::invalid_argument("first_reachable_plan: no push direction");
   for (double d : directions) {
-    ReachablePlan candidate{control::plan_push(X_TableFlange, object, footprint, d, params), d};
-    if (workspace.reaches(candidate.plan.contact_pose) && workspace.reaches(candidate.plan.pre_contact_pose)) {
-      return candidate;
+    for (double standoff_scale : {1.0, 0.5, 0.2}) {
+      control::PushPlanParams p = params;
+      p.standoff_m *= standoff_scale;
+      ReachablePlan candidate{control::plan_push(X_TableFlange, object, footprint, d, p), d};
+      if (!workspace.reaches(candidate.plan.contact_pose)) break;
+      if (workspace.reaches(candidate.plan.pre_contact_pose)) return candidate;
     }
   }
   return {control::plan_push(X_TableFlange, object, footprint, directions.front(), params), directions.front()};

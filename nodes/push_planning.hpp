@@ -22,7 +22,11 @@ struct ReachablePlan {
 
 /// Of the pushes of `object` along `directions` (best first) from the arm's pose `X_TableFlange`,
 /// the first whose contact and pre-contact poses `workspace` reaches; when none is, the first
-/// (its approach then fails with the arm's reason). Precondition: `directions` is not empty.
+/// (its approach then fails with the arm's reason). A direction whose contact pose is reached but
+/// whose pre-contact pose is not (just inside the arm's inner reach) is first tried with the
+/// standoff halved and then a fifth of it, before the next direction: a push along a side face
+/// carries the object away from where the protocol wants it. Precondition: `directions` is not
+/// empty.
 ReachablePlan first_reachable_plan(const geometry::Pose4& X_TableFlange, const geometry::Pose2& object,
                                    const control::Footprint& footprint, const std::vector<double>& directions,
                                    const control::PushPlanParams& params, const SkillWorkspace& workspace);

@@ -7,6 +7,7 @@
 
 #include "control/target_alignment.hpp"
 #include "control/termination.hpp"
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 
 namespace c2f::nodes {
@@ -16,6 +17,8 @@ bt::PortsList PushStage1::provided_ports() {
   p.insert(bt::input_port<double>("radius_mm", 30.0, "Stage 1 ends within this distance of the target (mm)"));
   p.insert(bt::input_port<double>("pass_margin_mm", 2.0,
                                   "Stage 1 also ends once the object's distance to the target grows this much past the closest (mm)"));
+  p.insert(bt::input_port<double>("max_turn_deg", 180.0,
+                                  "A polygonal object's push turns at most this far from its first heading (deg); round objects are not limited"));
   p.insert(bt::input_port<double>("stop_short_mm", 0.0,
                                   "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
   return p;
@@ -32,6 +35,10 @@ std::string PushStage1::begin() {
   const double short_mm = get_input<double>("stop_short_mm");
   if (!(short_mm >= 0)) return fmt::format("stop_short_mm = {}: must be >= 0", short_mm);
   advance_dir_.reset();
+  first_heading_rad_.reset();
+  const double turn_deg = get_input<double>("max_turn_deg");
+  if (!(turn_deg > 0 && turn_deg <= 180)) return fmt::format("max_turn_deg = {}: must be in (0, 180]", turn_deg);
+  max_turn_rad_ = geometry::deg_to_rad(turn_deg);
   if (short_mm > 0) {
     const auto object = try_get_input<geometry::Pose2>("object_pose");
     const geometry::Pose2 full = target_;
@@ -51,7 +58,10 @@ bool PushStage1::done(const Eigen::Vector2d& c, const PushReading&) {
 }
 
 double PushStage1::bearing(const Eigen::Vector2d&, const PushReading& r) {
-  return control::bearing_to_point_rad(r.X_TableSensor, target_.position());
+  const double b = control::bearing_to_point_rad(r.X_TableSensor, target_.position());
+  if (size_.faces == 0) return b;
+  if (!first_heading_rad_) first_heading_rad_ = r.X_TableSensor.theta_rad;
+  return control::bearing_within_turn_rad(r.X_TableSensor.theta_rad, b, *first_heading_rad_, max_turn_rad_);
 }
 
 }  // namespace c2f::nodes

@@ -25,6 +25,9 @@ class PushStage1 : public PushSkill {
   double closest_m_ = 0;
   /// With stop_short_mm: the unit vector along the target line toward the full target.
   std::optional<Eigen::Vector2d> advance_dir_;
+  double max_turn_rad_ = 0;
+  /// The sensor's heading at the first reading in contact: where max_turn_deg is measured from.
+  std::optional<double> first_heading_rad_;
 };
 
 }  // namespace c2f::nodes

@@ -15,6 +15,8 @@ namespace c2f::nodes {
 bt::PortsList PushStage3::provided_ports() {
   bt::PortsList p = common_ports();
   p.insert(bt::input_port<double>("tolerance_mm", 0.5, "Stage 3 ends this close to the target along the line (mm)"));
+  p.insert(bt::input_port<double>("lookahead_mm", 30.0,
+                                  "Pure pursuit of the target line: aim at the point this far ahead on it (mm); shorter takes out a sideways error sooner but turns the object more"));
   p.insert(bt::input_port<double>("overshoot_mm", 5.0,
                                   "An object already past the target by less than this is left alone, not pushed back from the far side (mm)"));
   return p;
@@ -24,6 +26,9 @@ std::string PushStage3::begin() {
   const double t_mm = get_input<double>("tolerance_mm");
   if (!(t_mm > 0)) return fmt::format("tolerance_mm = {}: must be > 0", t_mm);
   tolerance_m_ = geometry::mm_to_m(t_mm);
+  const double lookahead_mm = get_input<double>("lookahead_mm");
+  if (!(lookahead_mm > 0)) return fmt::format("lookahead_mm = {}: must be > 0", lookahead_mm);
+  lookahead_m_ = geometry::mm_to_m(lookahead_mm);
   const double overshoot_mm = get_input<double>("overshoot_mm");
   if (!(overshoot_mm >= 0)) return fmt::format("overshoot_mm = {}: must be >= 0", overshoot_mm);
   const geometry::Pose2 object = get_input<geometry::Pose2>("object_pose");
@@ -45,11 +50,9 @@ bool PushStage3::done(const Eigen::Vector2d& c, const PushReading&) {
 }
 
 double PushStage3::bearing(const Eigen::Vector2d& c, const PushReading& r) {
-  // Aim along the target line: at the point a little beyond the target on it, so the bearing
-  // stays defined as the sensor approaches the target.
-  (void)c;
-  const Eigen::Vector2d u{std::cos(direction_rad_), std::sin(direction_rad_)};
-  return control::bearing_to_point_rad(r.X_TableSensor, target_.position() + 0.1 * u);
+  const double remaining = control::remaining_along_push_line(c, target_.position(), direction_rad_);
+  return control::line_pursuit_bearing_rad(r.X_TableSensor, c, target_.position(), direction_rad_,
+                                           control::stage3_lookahead_m(lookahead_m_, remaining));
 }
 
 double PushStage3::forward_limit(const Eigen::Vector2d& c) {

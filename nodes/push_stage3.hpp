@@ -22,6 +22,7 @@ class PushStage3 : public PushSkill {
  private:
   double tolerance_m_ = 0.0005;
   double direction_rad_ = 0;
+  double lookahead_m_ = 0.03;
 };
 
 }  // namespace c2f::nodes

@@ -8,7 +8,7 @@
     <Sequence>
       <CoarseReach look_from="{look_from}" object_pose="{object_pose}" object_size="{object_size}"/>
       <InitialPushPose object_pose="{object_pose}" object_size="{object_size}" target="{target}" push_pose="{push_pose}"/>
-      <PushStage1 target="{target}" radius_mm="40" stop_short_mm="50"/>
+      <PushStage1 target="{target}" radius_mm="50" stop_short_mm="50" max_turn_deg="5"/>
       <PushStage2 target="{target}" stop_short_mm="50"/>
       <Relocalise look_at="{object_estimate}" object_pose="{object_pose}" object_size="{object_size}"/>
       <PushStage3 target="{target}" object_pose="{object_pose}"/>

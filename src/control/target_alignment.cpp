@@ -18,6 +18,26 @@ double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double dir
   return geometry::wrap_angle(direction_rad - X_TableSensor.theta_rad);
 }
 
+double bearing_within_turn_rad(double heading_rad, double bearing_rad, double first_heading_rad, double max_turn_rad) {
+  const double wanted = geometry::wrap_angle(heading_rad + bearing_rad - first_heading_rad);
+  const double allowed = std::clamp(wanted, -max_turn_rad, max_turn_rad);
+  return geometry::wrap_angle(first_heading_rad + allowed - heading_rad);
+}
+
+double line_pursuit_bearing_rad(const geometry::Pose2& X_TableSensor, const Eigen::Vector2d& p_Table_objectCentre,
+                                const Eigen::Vector2d& p_Table_target, double direction_rad, double lookahead_m) {
+  const Eigen::Vector2d u{std::cos(direction_rad), std::sin(direction_rad)};
+  const Eigen::Vector2d foot = p_Table_target + u.dot(p_Table_objectCentre - p_Table_target) * u;
+  const Eigen::Vector2d d = foot + lookahead_m * u - p_Table_objectCentre;
+  return geometry::wrap_angle(std::atan2(d.y(), d.x()) - X_TableSensor.theta_rad);
+}
+
+double stage3_lookahead_m(double lookahead_m, double remaining_m) {
+  constexpr double kHoldStretch_m = 0.03, kHoldFactor = 3.0;
+  const double hold = std::clamp(1.0 - remaining_m / kHoldStretch_m, 0.0, 1.0);
+  return lookahead_m * (1.0 + (kHoldFactor - 1.0) * hold);
+}
+
 std::vector<double> stage2_push_directions_rad(const Eigen::Vector2d& p_Table_objectCentre,
                                                const geometry::Pose2& target, int faces) {
   const int n = faces >= 3 ? faces : 4;

@@ -19,6 +19,28 @@ double bearing_to_point_rad(const geometry::Pose2& X_TableSensor,
 /// in a fixed direction: drive this bearing to 0, which is the paper's fixed reference bearing.
 double bearing_of_direction_rad(const geometry::Pose2& X_TableSensor, double direction_rad);
 
+/// `bearing_rad` (measured from the sensor heading `heading_rad`) limited so that the heading it
+/// asks for stays within ±`max_turn_rad` of `first_heading_rad` (table frame). Stage 1 uses it on
+/// polygonal objects: the push direction is the pushed face's normal, so letting stage 1 turn the
+/// push toward the target turns the object with it, and a rectangle turned 40 deg is left nearly
+/// 45 deg off every face that stage 2 can push square to the target line.
+double bearing_within_turn_rad(double heading_rad, double bearing_rad, double first_heading_rad, double max_turn_rad);
+
+/// Stage 3's bearing (pure pursuit of the target line): of the point on the line through
+/// `p_Table_target` along `direction_rad` that lies `lookahead_m` ahead of the object centre's
+/// foot on the line, seen from the object centre (the push turns the object about its centre,
+/// not about the sensor) and measured from the sensor heading. A shorter lookahead takes out a
+/// sideways error sooner at the cost of turning the object more on the way. Precondition:
+/// lookahead_m > 0.
+double line_pursuit_bearing_rad(const geometry::Pose2& X_TableSensor, const Eigen::Vector2d& p_Table_objectCentre,
+                                const Eigen::Vector2d& p_Table_target, double direction_rad, double lookahead_m);
+
+/// Stage 3's lookahead (m) with `remaining_m` still to go to the target: `lookahead_m`, growing
+/// to three times that over the last 30 mm. The object's heading at the end is its orientation
+/// error, and pure pursuit at a fixed lookahead L ends still turning toward the line by about
+/// (sideways error) / L; the longer lookahead makes the push end holding the line's direction.
+double stage3_lookahead_m(double lookahead_m, double remaining_m);
+
 /// Stage 2's push direction (table frame, rad): toward the line through the target along
 /// `target.theta_rad`, square to one of the object's faces as they lie at the target
 /// orientation, so that once the tactile servo has the pushed face flat on the sensor the object

@@ -70,3 +70,35 @@ TEST(TargetAlignment, Stage2FallBackDirectionsAllCloseOnTheLine) {
   ASSERT_EQ(box.size(), 1u);
   EXPECT_NEAR(box[0], kPi / 2, 1e-12);
 }
+
+TEST(TargetAlignment, LinePursuitAimsAheadOfTheFootOnTheLine) {
+  // Line y = 0 along +x through the target (1, 0); object centre at (0.5, 0.03), sensor heading 0.
+  const c2f::geometry::Pose2 sensor{0.45, 0.03, 0.0};
+  EXPECT_NEAR(line_pursuit_bearing_rad(sensor, {0.5, 0.03}, {1.0, 0.0}, 0.0, 0.03), -kPi / 4, 1e-12);
+  // On the line and heading along it: nothing to correct; a longer lookahead turns less.
+  EXPECT_NEAR(line_pursuit_bearing_rad({0.45, 0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}, 0.0, 0.03), 0.0, 1e-12);
+  EXPECT_GT(line_pursuit_bearing_rad(sensor, {0.5, 0.03}, {1.0, 0.0}, 0.0, 0.09), -kPi / 4);
+  // Measured from the sensor's heading: turned 10 deg left of the line, the bearing is 10 deg right.
+  EXPECT_NEAR(line_pursuit_bearing_rad({0.45, 0.0, deg_to_rad(10)}, {0.5, 0.0}, {1.0, 0.0}, 0.0, 0.03),
+              deg_to_rad(-10), 1e-12);
+}
+
+TEST(TargetAlignment, Stage3LookaheadGrowsOverTheLastStretch) {
+  EXPECT_NEAR(stage3_lookahead_m(0.03, 0.05), 0.03, 1e-12);
+  EXPECT_NEAR(stage3_lookahead_m(0.03, 0.03), 0.03, 1e-12);
+  EXPECT_NEAR(stage3_lookahead_m(0.03, 0.015), 0.06, 1e-12);
+  EXPECT_NEAR(stage3_lookahead_m(0.03, 0.0), 0.09, 1e-12);
+  EXPECT_NEAR(stage3_lookahead_m(0.03, -0.01), 0.09, 1e-12);
+}
+
+TEST(TargetAlignment, BearingWithinTurnKeepsTheHeadingNearTheFirst) {
+  const double first = deg_to_rad(-18), max_turn = deg_to_rad(5);
+  // The target asks for a heading of -50 deg: only -23 deg is allowed.
+  EXPECT_NEAR(bearing_within_turn_rad(first, deg_to_rad(-32), first, max_turn), deg_to_rad(-5), 1e-12);
+  // Already turned to -25 deg (past the limit): steer back to -23.
+  EXPECT_NEAR(bearing_within_turn_rad(deg_to_rad(-25), deg_to_rad(-25), first, max_turn), deg_to_rad(2), 1e-12);
+  // Within the limit the bearing is unchanged.
+  EXPECT_NEAR(bearing_within_turn_rad(first, deg_to_rad(3), first, max_turn), deg_to_rad(3), 1e-12);
+  // Across +-180 deg.
+  EXPECT_NEAR(bearing_within_turn_rad(deg_to_rad(178), deg_to_rad(4), deg_to_rad(178), max_turn), deg_to_rad(4), 1e-12);
+}
