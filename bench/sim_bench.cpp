@@ -41,6 +41,7 @@ void BM_PushPhysics(benchmark::State& state, const char* scene_file, const char*
 }
 BENCHMARK_CAPTURE(BM_PushPhysics, push_single_cuboid, "push_single.xml", "cuboid");
 BENCHMARK_CAPTURE(BM_PushPhysics, push_single_hexagon, "push_single.xml", "hexagon");
+BENCHMARK_CAPTURE(BM_PushPhysics, push_single_octagon, "push_single.xml", "octagon");
 BENCHMARK_CAPTURE(BM_PushPhysics, push_single_glass_jar, "push_single.xml", "glass_jar");
 BENCHMARK_CAPTURE(BM_PushPhysics, box_packing, "box_packing.xml", "");
 
