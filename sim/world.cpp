@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "geometry/units.hpp"
+#include "sim/flat_support.hpp"
 #include "sim/shape_mesh.hpp"
 
 namespace c2f::sim {
@@ -179,6 +180,7 @@ void World::add_object(const PlacedObject& placed, int index) {
                             b->points.data(), 2 * n, b->polygons.data());
     prism_mass(m, s.footprint_m, s.height_m, s.mass_kg);
     b->com_height_m = hz;
+    b->flat_support = flat_support_vertices(s.footprint_m);
   } else if (s.shape == ShapeKind::kCylinder) {
     b->geom = dCreateCylinder(space_, s.radius_m, s.height_m);
     dMassSetCylinderTotal(&m, s.mass_kg, 3, s.radius_m, s.height_m);
@@ -318,7 +320,23 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
   const double hk = step_s_ * tactile_.stiffness_n_m;
   const double soft_erp = hk / (hk + tactile_.damping_n_s_m);
   const double soft_cfm = 1.0 / (hk + tactile_.damping_n_s_m);
+  // A prism resting flat on the table: only its support vertices' contacts become joints
+  // (flat_support.hpp says why that carries it the same way); the depths of all are monitored.
+  const bool thin = tb->kind == Kind::kTable && !oa.flat_support.empty() && rests_flat(oa, cg, n);
+  std::size_t next_support = 0;
   for (int i = 0; i < n; ++i) {
+    if (sensor) {
+      stats_.max_sensor_penetration_m = std::max(stats_.max_sensor_penetration_m, cg[i].depth);
+      ++stats_.sensor_contacts;
+    } else if (cg[i].depth > stats_.max_penetration_m) {
+      stats_.max_penetration_m = cg[i].depth;
+      stats_.deepest_object = ta->object_index;
+      stats_.deepest_other = tb->kind == Kind::kTable ? -1 : tb->kind == Kind::kWall ? -2 : tb->object_index;
+    }
+    if (thin) {
+      if (next_support == oa.flat_support.size() || oa.flat_support[next_support] != i) continue;
+      ++next_support;
+    }
     dContact c{};
     c.geom = cg[i];
     c.surface.mode = dContactApprox1;
@@ -327,12 +345,6 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
       c.surface.mode |= dContactSoftERP | dContactSoftCFM;
       c.surface.soft_erp = soft_erp;
       c.surface.soft_cfm = soft_cfm;
-      stats_.max_sensor_penetration_m = std::max(stats_.max_sensor_penetration_m, cg[i].depth);
-      ++stats_.sensor_contacts;
-    } else if (cg[i].depth > stats_.max_penetration_m) {
-      stats_.max_penetration_m = cg[i].depth;
-      stats_.deepest_object = ta->object_index;
-      stats_.deepest_other = tb->kind == Kind::kTable ? -1 : tb->kind == Kind::kWall ? -2 : tb->object_index;
     }
     // Slip-aligned friction: the first friction direction along the relative sliding velocity.
     dVector3 va{0, 0, 0, 0}, vb{0, 0, 0, 0};
@@ -358,8 +370,21 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
     }
     dJointID j = dJointCreateContact(world_, contacts_, &c);
     dJointAttach(j, ba, bb);
+    if (!sensor) ++stats_.object_contacts;
     if (sensor && feedback_count_ < kMaxSensorFeedback) dJointSetFeedback(j, &feedback_[static_cast<std::size_t>(feedback_count_++)]);
   }
+}
+
+bool World::rests_flat(const Body& b, const dContactGeom* cg, int n) const {
+  if (static_cast<std::size_t>(n) != b.spec.footprint_m.size()) return false;
+  const dReal* p = dBodyGetPosition(b.body);
+  const dReal* R = dBodyGetRotation(b.body);  // row-major 3x4; the geom has no offset
+  Eigen::Isometry3d X_TB = Eigen::Isometry3d::Identity();
+  X_TB.linear() << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  X_TB.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  std::array<Eigen::Vector3d, kMaxContactsPerPair> points_T;
+  for (int i = 0; i < n; ++i) points_T[static_cast<std::size_t>(i)] = Eigen::Vector3d(cg[i].pos[0], cg[i].pos[1], cg[i].pos[2]);
+  return are_bottom_vertices(b.spec.footprint_m, b.com_height_m, X_TB, std::span(points_T.data(), static_cast<std::size_t>(n)));
 }
 
 std::string ContactStats::deepest_pair() const {

@@ -36,6 +36,8 @@ struct ContactStats {
   /// Deepest overlap of the end effector with a wall (metres; walls do not stop it).
   double max_sensor_wall_penetration_m = 0;
   int sensor_contacts = 0;
+  /// Contact joints between objects and the table, walls or other objects.
+  int object_contacts = 0;
   /// Total contact force on the end effector from objects, table frame (N).
   Eigen::Vector3d sensor_force_n = Eigen::Vector3d::Zero();
 };
@@ -96,6 +98,9 @@ class World {
     double com_height_m = 0;  ///< body frame origin above O
     std::vector<double> planes, points;
     std::vector<unsigned> polygons;
+    /// Prisms: the bottom vertices whose table contacts carry the body while it rests flat
+    /// (flat_support_vertices); empty to keep every contact.
+    std::vector<int> flat_support;
     GeomTag tag{Kind::kObject, 0};
     /// The body's position, rotation, linear and angular velocity after the last step.
     std::array<dReal, 21> state_after_step{};
@@ -118,6 +123,9 @@ class World {
   void collide_pair(dGeomID a, dGeomID b);
   /// Creates the contact joints of one pair (object geom `ga` first) and updates stats_.
   void add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n);
+  /// True if the table contacts cg[0, n) of prism `b` are its bottom vertices in order, every one
+  /// of them (are_bottom_vertices): the prism rests flat, so b.flat_support alone can carry it.
+  bool rests_flat(const Body& b, const dContactGeom* cg, int n) const;
   void add_object(const PlacedObject& placed, int index);
 
   double step_s_;

@@ -57,6 +57,16 @@ TEST(Physics, ObjectAtRestStaysPut) {
   }
 }
 
+TEST(Physics, FlatRestingPrismsUseTheirSupportVertices) {
+  // Table contact joints of an object resting flat (awake, before it falls asleep): the
+  // hexagon's and octagon's alternate bottom vertices, every corner of the others.
+  for (const auto& [type, contacts] : std::vector<std::pair<const char*, int>>{{"hexagon", 3}, {"octagon", 4}, {"cuboid", 4}, {"wedge", 4}}) {
+    SimRobot robot(single(type), 1);
+    robot.advance(0.05);
+    EXPECT_EQ(robot.world().contact_stats().object_contacts, contacts) << type;
+  }
+}
+
 double mean_push_force(double mass_scale, double friction_scale) {
   Scene s = single();
   s.randomisation.mass_scale = {mass_scale, mass_scale};
