@@ -8,6 +8,7 @@
 #include "geometry/units.hpp"
 #include "sim/flat_support.hpp"
 #include "sim/shape_mesh.hpp"
+#include "sim/sphere_prism_contact.hpp"
 
 namespace c2f::sim {
 
@@ -121,10 +122,10 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
   sensor_body_ = dBodyCreate(world_);
   dBodySetKinematic(sensor_body_);
   const double R = tactile_.dome_radius_m;
-  dGeomID dome = dCreateSphere(space_, R);
-  dGeomSetBody(dome, sensor_body_);
-  dGeomSetData(dome, &sensor_tag_);
-  set_bits(dome, kSensorCategory, kSensorCollides);
+  dome_ = dCreateSphere(space_, R);
+  dGeomSetBody(dome_, sensor_body_);
+  dGeomSetData(dome_, &sensor_tag_);
+  set_bits(dome_, kSensorCategory, kSensorCollides);
   const double body_len = 0.03;
   dGeomID shaft = dCreateCylinder(space_, R, body_len);
   dGeomSetBody(shaft, sensor_body_);
@@ -296,7 +297,8 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
   }
   if (contact_geoms_.size() < contact_geom_count_ + kMaxContactsPerPair) contact_geoms_.resize(contact_geom_count_ + kMaxContactsPerPair);
   dContactGeom* cg = contact_geoms_.data() + contact_geom_count_;
-  const int n = dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
+  const int n = gb == dome_ && dGeomGetClass(ga) == dConvexClass ? collide_dome_prism(oa, cg)
+                                                                 : dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
   if (n == 0) return;
   if (t_other->kind == Kind::kSensor || t_other->kind == Kind::kObject) {
     dBodyEnable(oa.body);
@@ -304,6 +306,30 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
   }
   pairs_.push_back({ga, gb, contact_geom_count_, n});
   contact_geom_count_ += static_cast<std::size_t>(n);
+}
+
+int World::collide_dome_prism(const Body& b, dContactGeom* cg) const {
+  const dReal* p = dBodyGetPosition(b.body);
+  const dReal* R = dBodyGetRotation(b.body);  // row-major 3x4; the geom has no offset
+  Eigen::Matrix3d R_TB;
+  R_TB << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  const Eigen::Vector3d p_TB(p[0], p[1], p[2]);
+  const dReal* c = dGeomGetPosition(dome_);
+  const Eigen::Vector3d p_B = R_TB.transpose() * (Eigen::Vector3d(c[0], c[1], c[2]) - p_TB);
+  const auto contact = sphere_prism_contact(b.spec.footprint_m, b.com_height_m, p_B, dGeomSphereGetRadius(dome_));
+  if (!contact) return 0;
+  const Eigen::Vector3d pos = R_TB * contact->position_m + p_TB;
+  const Eigen::Vector3d nrm = R_TB * contact->normal;
+  *cg = dContactGeom{};
+  for (int k = 0; k < 3; ++k) {
+    cg->pos[k] = pos[k];
+    cg->normal[k] = nrm[k];
+  }
+  cg->depth = contact->depth_m;
+  cg->g1 = b.geom;
+  cg->g2 = dome_;
+  cg->side1 = cg->side2 = -1;
+  return 1;
 }
 
 void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) {

@@ -121,6 +121,9 @@ class World {
   static void near_callback(void* data, dGeomID a, dGeomID b);
   /// The space's callback: wakes objects the sensor or another object touches and queues the pair.
   void collide_pair(dGeomID a, dGeomID b);
+  /// The dome's contact with prism `b` (a convex geom) in closed form (sphere_prism_contact.hpp),
+  /// as dCollide would give it: writes cg[0] and returns 1, or returns 0.
+  int collide_dome_prism(const Body& b, dContactGeom* cg) const;
   /// Creates the contact joints of one pair (object geom `ga` first) and updates stats_.
   void add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n);
   /// True if the table contacts cg[0, n) of prism `b` are its bottom vertices in order, every one
@@ -146,6 +149,7 @@ class World {
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   dBodyID sensor_body_ = nullptr;
+  dGeomID dome_ = nullptr;
   std::vector<std::unique_ptr<Body>> objects_;
   std::vector<std::string> names_;
   std::vector<std::unique_ptr<GeomTag>> static_tags_;
