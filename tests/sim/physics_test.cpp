@@ -21,9 +21,12 @@ Scene single(const std::string& type = "cuboid") {
 
 /// Pushes the object at (270, 0) mm along +x with the dome `offset_m` to its left, 100 mm of
 /// pushing after first contact; returns the yaw change (radians).
-double push_yaw(double offset_m) {
-  SimRobot robot(single(), 1);
-  const double half = robot.world().object_spec(0).size_x_m / 2;
+double push_yaw(double offset_m, const std::string& type = "cuboid") {
+  SimRobot robot(single(type), 1);
+  // The face toward -x: a box's half size, a regular prism's apothem (flat face toward +x and -x
+  // for an even number of sides).
+  const ObjectSpec& spec = robot.world().object_spec(0);
+  const double half = spec.shape == ShapeKind::kBox ? spec.size_x_m / 2 : spec.radius_m * std::cos(geometry::kPi / spec.sides);
   const double R = robot.scene().tactile.dome_radius_m;
   const double contact_x = 0.270 - half - R;
   StraightPush push{contact_x - 0.005, offset_m, 0.0, 0.105, 0.05, 0.3};
@@ -45,8 +48,19 @@ TEST(Physics, CentredPushDoesNotTurnTheBox) {
   EXPECT_LT(std::abs(push_yaw(0.0)), geometry::deg_to_rad(0.5));
 }
 
+TEST(Physics, PrismsOnTheirSupportVerticesTurnLikeTheBox) {
+  // The hexagon and octagon rest on alternate bottom vertices (flat_support.hpp): pushed off
+  // centre they turn the way the box does, pushed through the centre they do not.
+  for (const char* type : {"hexagon", "octagon"}) {
+    const double yaw_left = push_yaw(0.010, type), yaw_right = push_yaw(-0.010, type), yaw_centred = push_yaw(0.0, type);
+    EXPECT_LT(yaw_left, -geometry::deg_to_rad(5)) << type;
+    EXPECT_GT(yaw_right, geometry::deg_to_rad(5)) << type;
+    EXPECT_LT(std::abs(yaw_centred), geometry::deg_to_rad(0.5)) << type;
+  }
+}
+
 TEST(Physics, ObjectAtRestStaysPut) {
-  for (const char* type : {"cuboid", "hexagon", "glass_jar", "apple"}) {
+  for (const char* type : {"cuboid", "hexagon", "octagon", "glass_jar", "apple"}) {
     SimRobot robot(single(type), 1);
     robot.advance(0.2);  // let contacts settle
     const geometry::Pose2 before = robot.world().object_pose(0);
