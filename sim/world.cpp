@@ -6,7 +6,9 @@
 #include <cstring>
 
 #include "geometry/units.hpp"
+#include "sim/flat_support.hpp"
 #include "sim/shape_mesh.hpp"
+#include "sim/sphere_prism_contact.hpp"
 
 namespace c2f::sim {
 
@@ -120,10 +122,10 @@ World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
   sensor_body_ = dBodyCreate(world_);
   dBodySetKinematic(sensor_body_);
   const double R = tactile_.dome_radius_m;
-  dGeomID dome = dCreateSphere(space_, R);
-  dGeomSetBody(dome, sensor_body_);
-  dGeomSetData(dome, &sensor_tag_);
-  set_bits(dome, kSensorCategory, kSensorCollides);
+  dome_ = dCreateSphere(space_, R);
+  dGeomSetBody(dome_, sensor_body_);
+  dGeomSetData(dome_, &sensor_tag_);
+  set_bits(dome_, kSensorCategory, kSensorCollides);
   const double body_len = 0.03;
   dGeomID shaft = dCreateCylinder(space_, R, body_len);
   dGeomSetBody(shaft, sensor_body_);
@@ -179,6 +181,7 @@ void World::add_object(const PlacedObject& placed, int index) {
                             b->points.data(), 2 * n, b->polygons.data());
     prism_mass(m, s.footprint_m, s.height_m, s.mass_kg);
     b->com_height_m = hz;
+    b->flat_support = flat_support_vertices(s.footprint_m);
   } else if (s.shape == ShapeKind::kCylinder) {
     b->geom = dCreateCylinder(space_, s.radius_m, s.height_m);
     dMassSetCylinderTotal(&m, s.mass_kg, 3, s.radius_m, s.height_m);
@@ -294,7 +297,8 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
   }
   if (contact_geoms_.size() < contact_geom_count_ + kMaxContactsPerPair) contact_geoms_.resize(contact_geom_count_ + kMaxContactsPerPair);
   dContactGeom* cg = contact_geoms_.data() + contact_geom_count_;
-  const int n = dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
+  const int n = gb == dome_ && dGeomGetClass(ga) == dConvexClass ? collide_dome_prism(oa, cg)
+                                                                 : dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
   if (n == 0) return;
   if (t_other->kind == Kind::kSensor || t_other->kind == Kind::kObject) {
     dBodyEnable(oa.body);
@@ -302,6 +306,30 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
   }
   pairs_.push_back({ga, gb, contact_geom_count_, n});
   contact_geom_count_ += static_cast<std::size_t>(n);
+}
+
+int World::collide_dome_prism(const Body& b, dContactGeom* cg) const {
+  const dReal* p = dBodyGetPosition(b.body);
+  const dReal* R = dBodyGetRotation(b.body);  // row-major 3x4; the geom has no offset
+  Eigen::Matrix3d R_TB;
+  R_TB << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  const Eigen::Vector3d p_TB(p[0], p[1], p[2]);
+  const dReal* c = dGeomGetPosition(dome_);
+  const Eigen::Vector3d p_B = R_TB.transpose() * (Eigen::Vector3d(c[0], c[1], c[2]) - p_TB);
+  const auto contact = sphere_prism_contact(b.spec.footprint_m, b.com_height_m, p_B, dGeomSphereGetRadius(dome_));
+  if (!contact) return 0;
+  const Eigen::Vector3d pos = R_TB * contact->position_m + p_TB;
+  const Eigen::Vector3d nrm = R_TB * contact->normal;
+  *cg = dContactGeom{};
+  for (int k = 0; k < 3; ++k) {
+    cg->pos[k] = pos[k];
+    cg->normal[k] = nrm[k];
+  }
+  cg->depth = contact->depth_m;
+  cg->g1 = b.geom;
+  cg->g2 = dome_;
+  cg->side1 = cg->side2 = -1;
+  return 1;
 }
 
 void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) {
@@ -318,7 +346,23 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
   const double hk = step_s_ * tactile_.stiffness_n_m;
   const double soft_erp = hk / (hk + tactile_.damping_n_s_m);
   const double soft_cfm = 1.0 / (hk + tactile_.damping_n_s_m);
+  // A prism resting flat on the table: only its support vertices' contacts become joints
+  // (flat_support.hpp says why that carries it the same way); the depths of all are monitored.
+  const bool thin = tb->kind == Kind::kTable && !oa.flat_support.empty() && rests_flat(oa, cg, n);
+  std::size_t next_support = 0;
   for (int i = 0; i < n; ++i) {
+    if (sensor) {
+      stats_.max_sensor_penetration_m = std::max(stats_.max_sensor_penetration_m, cg[i].depth);
+      ++stats_.sensor_contacts;
+    } else if (cg[i].depth > stats_.max_penetration_m) {
+      stats_.max_penetration_m = cg[i].depth;
+      stats_.deepest_object = ta->object_index;
+      stats_.deepest_other = tb->kind == Kind::kTable ? -1 : tb->kind == Kind::kWall ? -2 : tb->object_index;
+    }
+    if (thin) {
+      if (next_support == oa.flat_support.size() || oa.flat_support[next_support] != i) continue;
+      ++next_support;
+    }
     dContact c{};
     c.geom = cg[i];
     c.surface.mode = dContactApprox1;
@@ -327,12 +371,6 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
       c.surface.mode |= dContactSoftERP | dContactSoftCFM;
       c.surface.soft_erp = soft_erp;
       c.surface.soft_cfm = soft_cfm;
-      stats_.max_sensor_penetration_m = std::max(stats_.max_sensor_penetration_m, cg[i].depth);
-      ++stats_.sensor_contacts;
-    } else if (cg[i].depth > stats_.max_penetration_m) {
-      stats_.max_penetration_m = cg[i].depth;
-      stats_.deepest_object = ta->object_index;
-      stats_.deepest_other = tb->kind == Kind::kTable ? -1 : tb->kind == Kind::kWall ? -2 : tb->object_index;
     }
     // Slip-aligned friction: the first friction direction along the relative sliding velocity.
     dVector3 va{0, 0, 0, 0}, vb{0, 0, 0, 0};
@@ -358,8 +396,21 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
     }
     dJointID j = dJointCreateContact(world_, contacts_, &c);
     dJointAttach(j, ba, bb);
+    if (!sensor) ++stats_.object_contacts;
     if (sensor && feedback_count_ < kMaxSensorFeedback) dJointSetFeedback(j, &feedback_[static_cast<std::size_t>(feedback_count_++)]);
   }
+}
+
+bool World::rests_flat(const Body& b, const dContactGeom* cg, int n) const {
+  if (static_cast<std::size_t>(n) != b.spec.footprint_m.size()) return false;
+  const dReal* p = dBodyGetPosition(b.body);
+  const dReal* R = dBodyGetRotation(b.body);  // row-major 3x4; the geom has no offset
+  Eigen::Isometry3d X_TB = Eigen::Isometry3d::Identity();
+  X_TB.linear() << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  X_TB.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  std::array<Eigen::Vector3d, kMaxContactsPerPair> points_T;
+  for (int i = 0; i < n; ++i) points_T[static_cast<std::size_t>(i)] = Eigen::Vector3d(cg[i].pos[0], cg[i].pos[1], cg[i].pos[2]);
+  return are_bottom_vertices(b.spec.footprint_m, b.com_height_m, X_TB, std::span(points_T.data(), static_cast<std::size_t>(n)));
 }
 
 std::string ContactStats::deepest_pair() const {

@@ -36,6 +36,8 @@ struct ContactStats {
   /// Deepest overlap of the end effector with a wall (metres; walls do not stop it).
   double max_sensor_wall_penetration_m = 0;
   int sensor_contacts = 0;
+  /// Contact joints between objects and the table, walls or other objects.
+  int object_contacts = 0;
   /// Total contact force on the end effector from objects, table frame (N).
   Eigen::Vector3d sensor_force_n = Eigen::Vector3d::Zero();
 };
@@ -96,6 +98,9 @@ class World {
     double com_height_m = 0;  ///< body frame origin above O
     std::vector<double> planes, points;
     std::vector<unsigned> polygons;
+    /// Prisms: the bottom vertices whose table contacts carry the body while it rests flat
+    /// (flat_support_vertices); empty to keep every contact.
+    std::vector<int> flat_support;
     GeomTag tag{Kind::kObject, 0};
     /// The body's position, rotation, linear and angular velocity after the last step.
     std::array<dReal, 21> state_after_step{};
@@ -116,8 +121,14 @@ class World {
   static void near_callback(void* data, dGeomID a, dGeomID b);
   /// The space's callback: wakes objects the sensor or another object touches and queues the pair.
   void collide_pair(dGeomID a, dGeomID b);
+  /// The dome's contact with prism `b` (a convex geom) in closed form (sphere_prism_contact.hpp),
+  /// as dCollide would give it: writes cg[0] and returns 1, or returns 0.
+  int collide_dome_prism(const Body& b, dContactGeom* cg) const;
   /// Creates the contact joints of one pair (object geom `ga` first) and updates stats_.
   void add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n);
+  /// True if the table contacts cg[0, n) of prism `b` are its bottom vertices in order, every one
+  /// of them (are_bottom_vertices): the prism rests flat, so b.flat_support alone can carry it.
+  bool rests_flat(const Body& b, const dContactGeom* cg, int n) const;
   void add_object(const PlacedObject& placed, int index);
 
   double step_s_;
@@ -138,6 +149,7 @@ class World {
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   dBodyID sensor_body_ = nullptr;
+  dGeomID dome_ = nullptr;
   std::vector<std::unique_ptr<Body>> objects_;
   std::vector<std::string> names_;
   std::vector<std::unique_ptr<GeomTag>> static_tags_;
