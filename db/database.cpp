@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <utility>
 
 #include "db/migrations.hpp"
@@ -36,26 +37,34 @@ std::string describe(sqlite3* connection, int code) {
   throw DbError(fmt::format("{}: {} while {}", path, describe(connection, code), doing));
 }
 
-int pragma_int(const std::string& path, sqlite3* connection, const char* sql) {
+/// Steps `sql`, a query of one row, and returns its first `values.size()` columns as integers.
+void query_ints(const std::string& path, sqlite3* connection, const char* sql, std::initializer_list<int*> values) {
   sqlite3_stmt* statement = nullptr;
   int code = sqlite3_prepare_v2(connection, sql, -1, &statement, nullptr);
   if (code != SQLITE_OK) fail_sqlite(path, connection, code, "reading the header");
-  int value = 0;
   code = sqlite3_step(statement);
   if (code == SQLITE_ROW) {
-    value = sqlite3_column_int(statement, 0);
+    int column = 0;
+    for (int* value : values) *value = sqlite3_column_int(statement, column++);
     code = SQLITE_DONE;
   }
   sqlite3_finalize(statement);
   if (code != SQLITE_DONE) fail_sqlite(path, connection, code, "reading the header");
+}
+
+int pragma_int(const std::string& path, sqlite3* connection, const char* sql) {
+  int value = 0;
+  query_ints(path, connection, sql, {&value});
   return value;
 }
 
+/// One statement, not three: each first use of SQLite's code costs, and `c2f run` pays it per trial.
 Probe probe(const std::string& path, sqlite3* connection) {
   Probe result;
-  result.application_id = pragma_int(path, connection, "PRAGMA application_id");
-  result.user_version = pragma_int(path, connection, "PRAGMA user_version");
-  result.object_count = pragma_int(path, connection, "SELECT count(*) FROM sqlite_schema");
+  query_ints(path, connection,
+             "SELECT (SELECT application_id FROM pragma_application_id), (SELECT user_version FROM "
+             "pragma_user_version), (SELECT count(*) FROM sqlite_schema)",
+             {&result.application_id, &result.user_version, &result.object_count});
   return result;
 }
 
@@ -65,6 +74,13 @@ bool file_is_read_only(const std::string& path) {
   if (::access(path.c_str(), W_OK) != 0) return true;
   const fs::perms perms = fs::status(path).permissions();
   return (perms & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) == fs::perms::none;
+}
+
+/// True when `path`'s write-ahead log file exists and holds no bytes. False when in doubt.
+bool wal_is_empty(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(path + "-wal", error);
+  return !error && size == 0;
 }
 
 }  // namespace
@@ -140,12 +156,8 @@ void Database::configure_writer(const OpenOptions& options, bool new_file) {
   // An fsync on a busy disk takes from a millisecond to tens of them, and `c2f run` would pay
   // them before its one trial. Creating a new file needs none: an empty file has nothing to
   // lose, so its switch to WAL (page 1, through an in-memory rollback journal rather than a
-  // -journal file created and unlinked), the new WAL's header and the schema are written with
-  // synchronous=OFF. They become durable at the first checkpoint (at the latest when the
-  // connection closes), whose synchronous=NORMAL syncs the WAL and then the file; a power cut
-  // before it leaves at worst an empty file, which the next open creates afresh. Everything after the schema — every trial — is written at NORMAL. An
-  // existing file (e.g. rollback-journal, never written by c2f) is switched at SQLite's
-  // default synchronous=FULL and migrated at NORMAL.
+  // -journal file created and unlinked) is written with synchronous=OFF. An existing file (e.g.
+  // rollback-journal, never written by c2f) is switched at SQLite's default synchronous=FULL.
   if (new_file) execute("PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY");
   const std::string mode = [&] {
     try {
@@ -157,27 +169,53 @@ void Database::configure_writer(const OpenOptions& options, bool new_file) {
   if (mode != "wal") {
     throw DbError(fmt::format("{}: cannot switch to WAL journaling (journal_mode is {})", path_, mode));
   }
-  // In WAL mode synchronous=NORMAL keeps every commit atomic and the file consistent even after
-  // a power cut (which may lose the latest commits, never part of one); kill -9 loses nothing.
-  if (!new_file) execute("PRAGMA synchronous = NORMAL");
+  // The first frame written into a WAL also writes its header, and SQLite fsyncs that header
+  // even at synchronous=NORMAL: a header rewritten over the frames of an earlier round of the
+  // WAL must be on disk before the new frames, or a power cut could mix the two rounds. An
+  // empty WAL has no earlier frames to mix with, and the WAL is empty at every open of a
+  // closed database (the last connection checkpoints and deletes it). So when it is empty, this
+  // transaction writes the WAL's first frame at synchronous=OFF: the new file's schema, or, on
+  // an existing file that needs no migration, page 1 again, unchanged. The run row that
+  // `c2f run` commits before its trial then appends to the WAL without an fsync. A power cut
+  // before the WAL's next sync (the next checkpoint syncs the WAL before it writes the file)
+  // loses that frame, which only repeats what the file holds, or the new schema, which the next
+  // open writes again; the file stays consistent. Emptiness is checked under the write lock, so
+  // no other connection adds frames meanwhile. Otherwise — a WAL with frames, or a migration
+  // (which writes more, and is rare) — everything runs at NORMAL.
   const int latest = latest_schema_version();
   const int target = options.target_version > 0 ? std::min(options.target_version, latest) : latest;
-  const int begin = sqlite3_exec(connection_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr);
-  if (begin != SQLITE_OK) fail_sqlite(path_, connection_, sqlite3_extended_errcode(connection_), "migrating");
-  try {
+  const auto begin = [&] {
+    if (sqlite3_exec(connection_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) {
+      fail_sqlite(path_, connection_, sqlite3_extended_errcode(connection_), "migrating");
+    }
     // Read again under the write lock: another process may have migrated meanwhile.
-    int version = pragma_int(path_, connection_, "PRAGMA user_version");
+    return pragma_int(path_, connection_, "PRAGMA user_version");
+  };
+  execute("PRAGMA synchronous = OFF");
+  int found = begin();
+  const bool first_frame = wal_is_empty(path_) && (new_file || found >= target);
+  if (!first_frame) {
+    sqlite3_exec(connection_, "ROLLBACK", nullptr, nullptr, nullptr);
+    execute("PRAGMA synchronous = NORMAL");
+    found = begin();
+  }
+  try {
+    int version = found;
     const auto& steps = builtin_migrations();
     for (; version < target; ++version) {
       execute(steps.at(static_cast<std::size_t>(version)).sql);
       execute(fmt::format("PRAGMA application_id = {}; PRAGMA user_version = {}", kApplicationId, version + 1));
     }
+    // Rewriting the version rewrites page 1 unchanged: the WAL's first frame, header included.
+    if (first_frame && version == found) execute(fmt::format("PRAGMA user_version = {}", version));
     schema_version_ = version;
     execute("COMMIT");
   } catch (...) {
     sqlite3_exec(connection_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
+  // In WAL mode synchronous=NORMAL keeps every commit atomic and the file consistent even after
+  // a power cut (which may lose the latest commits, never part of one); kill -9 loses nothing.
   execute("PRAGMA foreign_keys = ON; PRAGMA synchronous = NORMAL");
 }
 

@@ -55,8 +55,9 @@ class Database {
 
  private:
   Database(sqlite3* connection, std::string path, bool read_only);
-  /// Switches to WAL, sets synchronous=NORMAL and foreign keys, migrates. `new_file`: the file
-  /// was empty (nothing to protect while creating it).
+  /// Switches to WAL, migrates, sets synchronous=NORMAL and foreign keys. `new_file`: the file
+  /// was empty (nothing to protect while creating it). Writes the first frame of an empty WAL
+  /// without fsyncing its header (the comments in database.cpp say why that is safe).
   void configure_writer(const OpenOptions& options, bool new_file);
   sqlite3* connection_ = nullptr;
   std::string path_;

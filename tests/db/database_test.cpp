@@ -84,6 +84,36 @@ TEST(Database, WritersUseSynchronousNormalOnNewAndExistingFiles) {
   EXPECT_EQ(reopened.integrity_check(), "ok");
 }
 
+// Opening a closed database writes the first frame of its (empty) WAL, header included, so
+// that the run row's commit before the first trial appends to it instead of starting the WAL
+// (which would fsync the header). A WAL that already holds another connection's frames is
+// left to SQLite: nothing is written at open.
+TEST(Database, OpenWritesTheFirstFrameOfAnEmptyWalOnly) {
+  ScratchDir dir;
+  const std::string path = dir.file("trials.db");
+  const std::string wal = path + "-wal";
+  const auto page_size = static_cast<std::uintmax_t>(
+      std::stoi(Database::open(path, OpenMode::kReadWrite).query_text("PRAGMA page_size")));
+  const std::uintmax_t header = 32, frame = 24 + page_size;  // sqlite.org/fileformat2.html#walformat
+  {
+    auto writer = Database::open(path, OpenMode::kReadWrite);
+    EXPECT_EQ(std::filesystem::file_size(wal), header + frame);
+    EXPECT_EQ(writer.query_text("PRAGMA synchronous"), "1");  // 1 = NORMAL, for everything after
+    writer.execute("CREATE TABLE notes (text TEXT); INSERT INTO notes VALUES ('kept')");
+    const std::uintmax_t after_write = std::filesystem::file_size(wal);
+    EXPECT_GT(after_write, header + frame);
+    // A second connection while the first holds frames: the WAL is not empty, nothing added.
+    auto second = Database::open(path, OpenMode::kReadWrite);
+    EXPECT_EQ(std::filesystem::file_size(wal), after_write);
+    EXPECT_EQ(second.query_text("PRAGMA synchronous"), "1");
+    EXPECT_EQ(second.query_text("SELECT text FROM notes"), "kept");
+  }
+  EXPECT_FALSE(std::filesystem::exists(wal));  // checkpointed into the file and deleted at close
+  auto reader = Database::open(path, OpenMode::kReadOnly);
+  EXPECT_EQ(reader.query_text("SELECT text FROM notes"), "kept");
+  EXPECT_EQ(reader.integrity_check(), "ok");
+}
+
 // The schema written at synchronous=OFF reaches the file itself when the writer closes: the
 // main file alone (no -wal beside it) holds the whole schema.
 TEST(Database, NewFileIsWholeWithoutItsWalAfterClose) {
