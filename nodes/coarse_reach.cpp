@@ -17,6 +17,15 @@ namespace {
 /// The diameter (px) of the disc whose area is `sqrt_area_px`² (a round outline's size as the
 /// views store it, sqrt(area)): area = pi d² / 4.
 double round_outline_diameter_px(double sqrt_area_px) { return 2 * sqrt_area_px / std::sqrt(geometry::kPi); }
+
+/// "x;y;z" of `p` in whole mm, for failure reasons (no "-0").
+std::string position_mm(const geometry::Pose4& p) {
+  const auto mm = [](double v_m) {
+    const double r = std::round(geometry::m_to_mm(v_m));
+    return r == 0 ? 0.0 : r;
+  };
+  return fmt::format("{:.0f};{:.0f};{:.0f}", mm(p.x_m), mm(p.y_m), mm(p.z_m));
+}
 }  // namespace
 
 bt::PortsList CoarseReach::provided_ports() {
@@ -33,6 +42,22 @@ bt::NodeStatus CoarseReach::move_above(const Eigen::Vector2d& p, double z_m, Pha
   motion_ = WaypointMotion({flange_above(robot().camera_calibration(), p, z_m, robot().end_effector_pose().r_rad)}, 0.2);
   phase_ = next;
   if (motion_.update(robot()) == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
+  return bt::NodeStatus::kRunning;
+}
+
+bt::NodeStatus CoarseReach::look_again_above(const Eigen::Vector2d& p_Table, const std::string& why) {
+  const geometry::Pose4 ee = robot().end_effector_pose();
+  if (border_moves_ >= kMaxBorderMoves) {
+    return fail(fmt::format("{} after {} moves of the camera above the part in view (the last view from {} mm)", why,
+                            border_moves_, position_mm(ee)));
+  }
+  ++border_moves_;
+  const geometry::Pose4 target = flange_above(robot().camera_calibration(), p_Table, ee.z_m, ee.r_rad);
+  motion_ = WaypointMotion({target}, 0.2);
+  if (motion_.update(robot()) == WaypointMotion::State::kRefused) {
+    return fail(fmt::format("{}; move {} of {} to see it whole (end effector to {} mm) refused: {}", why, border_moves_,
+                            kMaxBorderMoves, position_mm(target), motion_.refusal()));
+  }
   return bt::NodeStatus::kRunning;
 }
 
@@ -61,6 +86,7 @@ bt::NodeStatus CoarseReach::start() {
   views_.clear();
   last_.reset();
   iterations_ = 0;
+  border_moves_ = 0;
   motion_ = WaypointMotion({look}, 0.2);
   phase_ = Phase::kToLookFrom;
   return running();
@@ -89,8 +115,9 @@ bt::NodeStatus CoarseReach::running() {
   if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
   std::string why;
   double size_px = 0;
-  const auto obs = observe_object(robot(), outline_height_m_, &why, &size_px);
-  if (!obs) return fail(why);
+  std::optional<Eigen::Vector2d> cut_part_centre;
+  const auto obs = observe_object(robot(), outline_height_m_, &why, &size_px, &cut_part_centre);
+  if (!obs) return cut_part_centre ? look_again_above(*cut_part_centre, why) : fail(why);
   const double z_cam = camera_height_m(robot().camera_calibration(), robot().end_effector_pose());
   switch (phase_) {
     case Phase::kToLookFrom:
@@ -110,8 +137,14 @@ bt::NodeStatus CoarseReach::running() {
         outline_height_m_ = *h;
       }
       // Re-read this view with the measured outline height.
-      const auto again = observe_object(robot(), outline_height_m_, &why);
-      if (!again) return fail(why);
+      const auto again = observe_object(robot(), outline_height_m_, &why, nullptr, &cut_part_centre);
+      if (!again) {
+        // This view's first reading was whole, so the cut is noise at the border: drop the view
+        // and look again from above the part in view.
+        views_.pop_back();
+        sphere_radius_m_.reset();
+        return cut_part_centre ? look_again_above(*cut_part_centre, why) : fail(why);
+      }
       last_ = again;
       return move_above(again->pose.position(), bottleneck_z_m_, Phase::kRefine);
     }
@@ -127,8 +160,11 @@ bt::NodeStatus CoarseReach::running() {
       set_output("object_pose", obs->pose);
       set_output("object_size", size);
       emit_localisation("coarse", obs->pose, size.length_m, size.width_m);
-      return succeed(fmt::format("object at {} size {}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
-                                 bt::StringConverter<ObjectSize>::to_string(size)));
+      return succeed(fmt::format("object at {} size {}{}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
+                                 bt::StringConverter<ObjectSize>::to_string(size),
+                                 border_moves_ == 0 ? ""
+                                                    : fmt::format(" (after {} move(s) toward it: cut by the image border)",
+                                                                  border_moves_)));
     }
   }
   return fail("unreachable phase");

@@ -21,6 +21,10 @@ namespace c2f::nodes {
 /// context().models_dir at every start; a missing or corrupt file fails the skill naming it): it
 /// ends at the bottleneck the camera measured on plane G, so bottleneck_height_mm, converge_mm and
 /// top_guess_mm do not apply.
+/// An object the geometric vision sees cut by the image border is not localised from that view:
+/// the camera moves, at its current height, above the centre of the part in view
+/// (visible_part_centre) and looks again, at most kMaxBorderMoves times in one run; then, or when
+/// such a move is refused (outside the arm's workspace), the skill fails naming the moves.
 class CoarseReach : public SkillNode {
  public:
   using SkillNode::SkillNode;
@@ -34,6 +38,14 @@ class CoarseReach : public SkillNode {
   enum class Phase { kToLookFrom, kAboveHigh, kAboveLow, kRefine };
   bt::NodeStatus running_learned();
   bt::NodeStatus move_above(const Eigen::Vector2d& p, double z_m, Phase next);
+  /// The object is cut by the image border (`why`), the part in view centred at `p_Table`: moves
+  /// the camera above it at the current height, staying in the current phase, or fails.
+  bt::NodeStatus look_again_above(const Eigen::Vector2d& p_Table, const std::string& why);
+  /// Moves toward an object cut by the image border, per run. One is enough for an object whose
+  /// diameter is under the view's half-width on its top (visible_part_centre; 110 mm for
+  /// push_single.xml's camera from the 250 mm home over a 60 mm jar, which is 70 mm across);
+  /// the others cover a view cut again (noise at the border, a neighbour in view).
+  static constexpr int kMaxBorderMoves = 3;
   /// The radius (m) of a sphere on the table that explains `views_` (camera on the vertical
   /// through its centre, focal length `focal_px`), or nullopt (perception::sphere_on_table_radius_m).
   std::optional<double> sphere_radius_m(double focal_px) const;
@@ -47,6 +59,7 @@ class CoarseReach : public SkillNode {
   std::vector<perception::ApparentSize> views_;
   std::optional<perception::ObjectObservation> last_;
   int iterations_ = 0;
+  int border_moves_ = 0;
   /// Set while vision="learned" runs.
   std::unique_ptr<LearnedCoarseLoop> learned_;
 };
