@@ -28,7 +28,14 @@ bt::PortsList PushSkill::common_ports() {
                                           "Last vision estimate of the object pose (mm, mm, deg)"),
           bt::input_port<std::string>("tactile", "geometric", "Tactile contact-pose estimator: geometric | learned"),
           bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
-          bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each discrete pushing move (mm)"),
+          bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each pushing move (mm)"),
+          bt::input_port<std::string>("push", "{push}",
+                                      "Pushing motion: discrete (one move per tactile reading, read when the arm is still) | "
+                                      "continuous (a velocity command renewed from each reading every push_period_ms while moving); "
+                                      "unset: discrete"),
+          bt::input_port<double>("push_period_ms", 40.0,
+                                 "Continuous push: the control period (ms); each velocity command covers period / 120 ms of a "
+                                 "discrete step's move, so the pushing speed stays that of the discrete mode"),
           bt::output_port<geometry::Pose2>("object_estimate", "{object_estimate}",
                                            "Object centre estimated from the sensor pose and the object size (mm)")};
 }
@@ -93,6 +100,14 @@ bt::NodeStatus PushSkill::start() {
   if (!(params.forward_step_m > 0 && params.forward_step_m <= 0.01)) {
     return fail(fmt::format("forward_step_mm = {}: must be in (0, 10]", get_input<double>("forward_step_mm")));
   }
+  // The default "{push}" lets `c2f run --set push=continuous` switch every push of a tree.
+  const std::string push = try_get_input<std::string>("push").value_or("discrete");
+  const std::optional<PushMode> mode = parse_push_mode(push);
+  if (!mode) return fail(fmt::format("push = \"{}\": must be discrete or continuous", push));
+  params.mode = *mode;
+  const double period_ms = get_input<double>("push_period_ms");
+  if (!(period_ms >= 20 && period_ms <= 200)) return fail(fmt::format("push_period_ms = {}: must be in [20, 200]", period_ms));
+  params.control_period_s = period_ms / 1000.0;
   pusher_ = std::make_unique<TactilePusher>(params, make_estimator(get_input<std::string>("tactile"), context().models_dir));
   pusher_->reset();
   inherited_centre_.reset();
@@ -111,8 +126,18 @@ bt::NodeStatus PushSkill::running() {
     phase_ = Phase::kPushing;
     pusher_->reset();
   }
-  if (robot().is_moving()) return bt::NodeStatus::kRunning;
-  if (phase_ == Phase::kBackingOff) return succeed(summary(last_centre_));
+  if (phase_ == Phase::kStopping) {
+    // A continuous push has ended: back off only once the arm is still.
+    if (robot().is_moving()) return bt::NodeStatus::kRunning;
+    if (std::string why = pusher_->back_off(robot(), 0.006); !why.empty()) return fail(why);
+    phase_ = Phase::kBackingOff;
+    return bt::NodeStatus::kRunning;
+  }
+  if (phase_ == Phase::kBackingOff) {
+    if (robot().is_moving()) return bt::NodeStatus::kRunning;
+    return succeed(summary(last_centre_));
+  }
+  if (!pusher_->reading_due(robot())) return bt::NodeStatus::kRunning;
   const PushReading reading = pusher_->sense(robot());
   if (reading.contact.in_contact) {
     if (inherited_centre_) {
@@ -129,6 +154,11 @@ bt::NodeStatus PushSkill::running() {
                                         reading.contact.depth_m, reading.contact.angle_rad});
     }
     if (done(last_centre_, reading)) {
+      if (pusher_->params().mode == PushMode::kContinuous) {
+        pusher_->stop(robot());
+        phase_ = Phase::kStopping;
+        return bt::NodeStatus::kRunning;
+      }
       if (std::string why = pusher_->back_off(robot(), 0.006); !why.empty()) return fail(why);
       phase_ = Phase::kBackingOff;
       return bt::NodeStatus::kRunning;

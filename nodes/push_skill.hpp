@@ -3,8 +3,8 @@
 // the TactilePusher until the stage's termination test holds on the estimated object centre
 // (sensor pose + contact + the object's size from vision), then a short back-off.
 // Common ports: target (Pose2), object_size (ObjectSize, "{object_size}"), tactile
-// ("geometric" | "learned"), forward_step_mm, steer_full_deg, object_estimate↑ (Pose2,
-// "{object_estimate}").
+// ("geometric" | "learned"), push ("discrete" | "continuous", "{push}", unset: discrete), push_period_ms, forward_step_mm,
+// steer_full_deg, object_estimate↑ (Pose2, "{object_estimate}").
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,7 +67,7 @@ class PushSkill : public SkillNode {
   int stage_;
 
  private:
-  enum class Phase { kApproaching, kPushing, kBackingOff };
+  enum class Phase { kApproaching, kPushing, kStopping, kBackingOff };
   FaceApproach approach_;
   std::unique_ptr<TactilePusher> pusher_;
   Phase phase_ = Phase::kPushing;

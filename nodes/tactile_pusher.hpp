@@ -5,6 +5,9 @@
 // angle) + lateral move toward the contact offset a PID on the target bearing asks for, each
 // clamped. Loss of contact is recovered
 // by advancing gently along the heading; beyond a distance budget the push fails.
+// In the continuous mode (Lloyd & Lepora's velocity-controlled pusher) the same move becomes a
+// velocity command that covers its share of it (period / discrete step time) in one control
+// period; the next reading is taken while the arm moves, when the period is up.
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +19,15 @@
 #include "robot/robot.hpp"
 
 namespace c2f::nodes {
+
+/// How the pusher moves between tactile readings.
+enum class PushMode {
+  kDiscrete,    ///< one move_linear per reading; the next reading once the arm is still
+  kContinuous,  ///< one move_velocity per reading, renewed every control period while moving
+};
+
+/// The mode a node's `push` port names ("discrete" or "continuous"), or nullopt.
+std::optional<PushMode> parse_push_mode(const std::string& name);
 
 struct PusherParams {
   /// Forward step per discrete move along x_S, and the speed of each move.
@@ -32,8 +44,20 @@ struct PusherParams {
   /// Without contact, advance this much per move, at most `recover_distance_m` in total.
   double recover_step_m = 0.002;
   double recover_distance_m = 0.02;
-  /// Pushing steps before the skill gives up.
+  /// Pushing steps before the skill gives up (continuous mode: the commands that push as far).
   int max_steps = 800;
+  PushMode mode = PushMode::kDiscrete;
+  /// Continuous mode: the time between velocity commands (s). Two 20 ms ticks: of the periods
+  /// tried (120, 100, 60, 40, 20 ms; README, Skills and task trees) 120 and 100 ms left the
+  /// objects turned most, 40 and 20 ms least, and 40 ms renders half the tactile images of 20.
+  double control_period_s = 0.04;
+  /// Continuous mode: the time a discrete step takes (s). Each velocity command covers the part
+  /// control_period_s / step_time_s of the move a discrete step would make, so the forward speed
+  /// (forward_step_m / step_time_s) and the corrections per distance pushed match the discrete
+  /// mode whatever the period. 0.12 s, as measured: a discrete move is the 3 mm step plus the
+  /// depth servo's ~0.4 mm (the contact relaxes to ~0.7 mm while the arm is still), which takes
+  /// 101 ms at 50 mm/s and the arm's 1.5 m/s^2, and is read at the next 20 ms tick.
+  double step_time_s = 0.12;
 };
 
 /// What the sensor reads before a move: its pose (table frame) and the contact.
@@ -60,13 +84,23 @@ class TactilePusher {
   /// contact offset, and the target-alignment gain that reaches it at a bearing of
   /// `full_bearing_rad` (a narrow face gets a proportionally gentler gain).
   void set_face(double half_extent_m, double max_offset_m, double full_bearing_rad);
-  /// The current reading, and the contact offset brought up to date with the object's turn since
-  /// the last reading in contact. Precondition: the arm is still.
+  /// Whether the next reading is due: discrete mode, once the arm is still; continuous mode,
+  /// once the control period since the last velocity command is up (or, before the first
+  /// command, once the arm is still).
+  bool reading_due(const robot::Robot& robot) const;
+  /// The current reading, and the contact offset brought up to date: in the continuous mode
+  /// first with the sideways move the sensor actually made since the last velocity command
+  /// (from proprioception: the arm ramps between twists and the reading may come a tick late),
+  /// then with the object's turn since the last reading in contact. Precondition: reading_due().
   PushReading sense(robot::Robot& robot);
   /// Commands the next move from `reading`, aiming the target bearing (measured from the sensor
-  /// heading) at 0, with a forward step of at most `forward_limit_m`. Returns an error text when
-  /// the push must fail (contact lost for good, move refused, step budget spent), else empty.
+  /// heading) at 0, with a forward step of at most `forward_limit_m`: a move_linear (discrete) or
+  /// the flange twist that covers it in one control period (continuous). Returns an error text
+  /// when the push must fail (contact lost for good, move refused, step budget spent), else empty.
   std::string step(robot::Robot& robot, const PushReading& reading, double bearing_rad, double forward_limit_m);
+  /// Ends a continuous push: commands the arm to stop (it decelerates; wait until it is still
+  /// before back_off()). Nothing to do in the discrete mode, where the arm is still already.
+  void stop(robot::Robot& robot);
   /// Backs the sensor straight off the object by `distance_m`; returns a refusal or empty.
   std::string back_off(robot::Robot& robot, double distance_m) const;
   int steps() const { return steps_; }
@@ -83,6 +117,9 @@ class TactilePusher {
   std::optional<double> last_face_normal_rad_;
   int steps_ = 0;
   double last_time_s_ = -1;
+  /// Continuous mode: the flange pose and time of the velocity command in force, if any.
+  std::optional<geometry::Pose4> command_pose_;
+  double command_time_s_ = 0;
 };
 
 /// The estimator a node's `tactile` port names ("geometric" or "learned"), models from `models_dir`.

@@ -6,6 +6,7 @@ add_library(c2f_control
   termination.cpp
   object_centre.cpp
   push_face.cpp
-  footprint.cpp)
+  footprint.cpp
+  sensor_twist.cpp)
 target_include_directories(c2f_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(c2f_control PUBLIC c2f_geometry)
+target_link_libraries(c2f_control PUBLIC c2f_geometry PRIVATE fmt::fmt)

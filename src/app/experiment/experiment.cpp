@@ -87,9 +87,8 @@ std::vector<MethodSetup> make_setups(const ExperimentOptions& o, const sim::Scen
     }
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (tree.applied[i] > 0) continue;
-      throw ExperimentBadInput{fmt::format("{} {}: no node of {} has a '{}' port{}", flags[i], overrides[i].value,
-                                           source, overrides[i].port,
-                                           overrides[i].port == "push" ? " (the pushing skills only push in discrete steps)" : "")};
+      throw ExperimentBadInput{
+          fmt::format("{} {}: no node of {} has a '{}' port", flags[i], overrides[i].value, source, overrides[i].port)};
     }
     m.setup.tree_xml = tree.xml;
     m.setup.tree_source = source;
