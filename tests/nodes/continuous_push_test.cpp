@@ -31,6 +31,30 @@ class SampleRecorder : public SkillEventSink {
   const robot::Robot& robot_;
 };
 
+/// The simulated cell behind a backend without a velocity mode (as the MG400's TCP/IP interface).
+class NoVelocityMode : public robot::Robot {
+ public:
+  explicit NoVelocityMode(robot::Robot& inner) : inner_(inner) {}
+  robot::CommandResult move_linear(const geometry::Pose4& target, double speed_m_s) override {
+    return inner_.move_linear(target, speed_m_s);
+  }
+  robot::CommandResult move_velocity(const robot::Twist4&) override {
+    return robot::CommandResult::refused("this backend has no continuous velocity mode");
+  }
+  void stop() override { inner_.stop(); }
+  bool is_moving() const override { return inner_.is_moving(); }
+  geometry::Pose4 end_effector_pose() const override { return inner_.end_effector_pose(); }
+  cv::Mat camera_image() override { return inner_.camera_image(); }
+  robot::CameraCalibration camera_calibration() const override { return inner_.camera_calibration(); }
+  cv::Mat tactile_image() override { return inner_.tactile_image(); }
+  robot::TactileCalibration tactile_calibration() const override { return inner_.tactile_calibration(); }
+  double now_s() const override { return inner_.now_s(); }
+  std::string fault() const override { return inner_.fault(); }
+
+ private:
+  robot::Robot& inner_;
+};
+
 double distance_mm(const geometry::Pose2& a, const Eigen::Vector2d& b) { return 1e3 * (a.position() - b).norm(); }
 
 constexpr const char* kStage1 =
@@ -133,6 +157,21 @@ TEST(ContinuousPush, ContactLostForGoodFailsAndStopsTheArm) {
   EXPECT_NE(h.context().last_failure.find("PushStage1: contact lost for good"), std::string::npos)
       << h.context().last_failure;
   h.robot().advance(0.1);  // the failure commanded the stop; the arm decelerates within its limits
+  EXPECT_FALSE(h.robot().is_moving());
+}
+
+TEST(ContinuousPush, ABackendWithoutAVelocityModeFailsTheFirstPushWithTheReason) {
+  // MoveTo (move_linear) puts the sensor at push height; the first pushing command is refused.
+  SkillHarness h(kScene, {0.30, 0.0, 0.0});
+  NoVelocityMode backend(h.robot());
+  h.context().robot = &backend;
+  h.set("object_size", "50;50;50");
+  h.load("<Sequence><MoveTo pose=\"200;0;70;0\"/><PushStage1 target=\"380;0;0\" push=\"continuous\"/></Sequence>");
+  ASSERT_EQ(h.run(), NodeStatus::kFailure);
+  EXPECT_NE(h.context().last_failure.find(
+                "PushStage1: push = \"continuous\": velocity command refused: this backend has no continuous velocity mode"),
+            std::string::npos)
+      << h.context().last_failure;
   EXPECT_FALSE(h.robot().is_moving());
 }
 
