@@ -21,9 +21,16 @@ FaceApproach::State FaceApproach::update(robot::Robot& robot) {
       }
       if (s == WaypointMotion::State::kMoving) return State::kMoving;
       approach_start_ = robot.end_effector_pose();
-      const double c = std::cos(plan_.heading_rad), s2 = std::sin(plan_.heading_rad);
-      const robot::CommandResult r =
-          robot.move_velocity({params_.approach_speed_m_s * c, params_.approach_speed_m_s * s2, 0, 0});
+      // A straight move to the end of the approach budget, stopped at the first contact: every
+      // backend has linear moves (the MG400 has no velocity mode). Near the edge of the
+      // workspace the budget's end may be out of reach when the face is not: try shorter.
+      robot::CommandResult r = robot::CommandResult::refused("no approach tried");
+      for (double share : {1.0, 0.5, 0.25}) {
+        geometry::Pose4 end = approach_start_;
+        end.x_m += share * params_.max_approach_m * std::cos(plan_.heading_rad);
+        end.y_m += share * params_.max_approach_m * std::sin(plan_.heading_rad);
+        if ((r = robot.move_linear(end, params_.approach_speed_m_s))) break;
+      }
       if (!r) {
         failure_ = "approach refused: " + r.reason;
         return State::kFailed;
@@ -37,12 +44,10 @@ FaceApproach::State FaceApproach::update(robot::Robot& robot) {
         phase_ = Phase::kStopping;
         return State::kMoving;
       }
-      const geometry::Pose4 p = robot.end_effector_pose();
-      const double travelled = std::hypot(p.x_m - approach_start_.x_m, p.y_m - approach_start_.y_m);
-      if (travelled > params_.max_approach_m) {
-        robot.stop();
+      if (!robot.is_moving()) {
+        const geometry::Pose4 p = robot.end_effector_pose();
         failure_ = fmt::format("no contact after approaching {:.0f} mm past the pre-contact pose",
-                               geometry::m_to_mm(travelled));
+                               geometry::m_to_mm(std::hypot(p.x_m - approach_start_.x_m, p.y_m - approach_start_.y_m)));
         return State::kFailed;
       }
       return State::kMoving;

@@ -175,6 +175,19 @@ TEST(ContinuousPush, ABackendWithoutAVelocityModeFailsTheFirstPushWithTheReason)
   EXPECT_FALSE(h.robot().is_moving());
 }
 
+TEST(ContinuousPush, TheDiscreteModeNeedsNoVelocityModeApproachesIncluded) {
+  // The MG400 case: InitialPushPose's approach to the face and the discrete push use linear
+  // moves only. (The approach used a velocity command once, and every push tree failed there.)
+  SkillHarness h(kScene, {0.27, 0.03, 0.0});
+  NoVelocityMode backend(h.robot());
+  h.context().robot = &backend;
+  h.set("object_pose", "270;30;0");
+  h.set("object_size", "50;50;50");
+  h.load(kStage1);
+  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
+  EXPECT_LT(distance_mm(h.object_pose(), {0.38, 0.0}), 30.0 + 3.0);
+}
+
 TEST(ContinuousPush, ABadModeOrPeriodFailsNamingThePort) {
   for (const char* skill : {"PushStage1", "PushStage2", "PushStage3", "SingleStagePush"}) {
     for (const auto& [attr, port] : {std::pair{"push=\"smooth\"", "push = \"smooth\""},
