@@ -122,16 +122,6 @@ TEST(ContinuousPush, PushesAsFastAsTheDiscreteMode) {
   EXPECT_NEAR(duration_s[1] / duration_s[0], 1.0, 0.2) << duration_s[0] << " s discrete, " << duration_s[1] << " s continuous";
 }
 
-TEST(ContinuousPush, Stage3ReachesTheTarget) {
-  SkillHarness h(kScene, {0.33, 0.0, 0.0});
-  h.set("object_pose", "330;0;0");
-  h.set("object_size", "50;50;50");
-  h.load("<PushStage3 target=\"380;0;0\" push=\"continuous\"/>");
-  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
-  EXPECT_LT(std::abs(h.object_pose().x_m - 0.38) * 1e3, 3.0);
-  EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
-}
-
 TEST(ContinuousPush, HaltingStopsTheArmUnderWay) {
   SkillHarness h(kScene, {0.33, 0.0, 0.0});
   h.set("object_pose", "330;0;0");

@@ -92,14 +92,16 @@ TEST(PushStages, Stage2FromAVisionPoseApproachesTheFaceFirst) {
   EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
 }
 
-TEST(PushStages, Stage3ReachesTheTarget) {
-  SkillHarness h(kScene, {0.33, 0.0, 0.0});
-  h.set("object_pose", "330;0;0");
-  h.set("object_size", "50;50;50");
-  h.load("<PushStage3 target=\"380;0;0\"/>");
-  ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
-  EXPECT_LT(std::abs(h.object_pose().x_m - 0.38) * 1e3, 3.0);
-  EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
+TEST(PushStages, Stage3ReachesTheTargetInBothPushModes) {
+  for (const std::string mode : {"discrete", "continuous"}) {
+    SkillHarness h(kScene, {0.33, 0.0, 0.0});
+    h.set("object_pose", "330;0;0");
+    h.set("object_size", "50;50;50");
+    h.load("<PushStage3 target=\"380;0;0\" push=\"" + mode + "\"/>");
+    ASSERT_EQ(h.run(), NodeStatus::kSuccess) << mode << ": " << h.context().last_failure;
+    EXPECT_LT(std::abs(h.object_pose().x_m - 0.38) * 1e3, 3.0) << mode;
+    EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0) << mode;
+  }
 }
 
 TEST(Halting, EverySkillStopsTheArmInTheHaltingTick) {
