@@ -29,27 +29,26 @@ ExecutionResult Executor::run() {
   ExecutionResult& result = progress_;
   result = ExecutionResult{};
   const auto wall_start = std::chrono::steady_clock::now();
-  try {
-    bool woken = false;
-    while (!options_.max_ticks || result.ticks < *options_.max_ticks) {
-      if (woken) {
-        ++result.wake_up_ticks;
-      } else if (result.ticks > 0) {
-        if (between_ticks_) between_ticks_(options_.tick_period_s);
-        clock_->advance(options_.tick_period_s);
-        wait_for_tick(wall_start, result.ticks - result.wake_up_ticks);  // periods the clock has advanced
-      }
-      ++result.ticks;  // counted before it runs, so a tick that throws is counted
-      result.status = tree_.tick_once();
-      if (result.status != bt::NodeStatus::kRunning) break;
-      woken = tree_.wake_up_requested();
-    }
-  } catch (...) {
+  bt::TickProgress ticks;
+  const auto copy_progress = [&] {
+    result.status = ticks.status;
+    result.ticks = ticks.ticks;
+    result.wake_up_ticks = ticks.wake_up_ticks;
     result.end_time_s = clock_->now_s();
+  };
+  const auto pause = [&] {
+    if (between_ticks_) between_ticks_(options_.tick_period_s);
+    clock_->advance(options_.tick_period_s);
+    wait_for_tick(wall_start, ticks.ticks - ticks.wake_up_ticks);  // periods the clock has advanced
+  };
+  try {
+    tree_.tick_while_running(pause, options_.max_ticks.value_or(-1), ticks);
+  } catch (...) {
+    copy_progress();
     tree_.halt();
     throw;
   }
-  result.end_time_s = clock_->now_s();
+  copy_progress();
   result.hit_tick_limit = result.status == bt::NodeStatus::kRunning;
   if (result.hit_tick_limit && options_.halt_if_running) tree_.halt();
   return result;

@@ -43,6 +43,24 @@ NodeStatus Tree::tick_once() {
   return s;
 }
 
+NodeStatus Tree::tick_while_running(const std::function<void()>& pause, std::int64_t max_ticks,
+                                    TickProgress& progress) {
+  progress = TickProgress{};
+  bool woken = false;
+  while (max_ticks < 0 || progress.ticks < max_ticks) {
+    if (woken) {
+      ++progress.wake_up_ticks;
+    } else if (progress.ticks > 0 && pause) {
+      pause();
+    }
+    ++progress.ticks;  // counted before it runs, so a tick that throws is counted
+    progress.status = tick_once();
+    if (progress.status != NodeStatus::kRunning) break;
+    woken = wake_up_requested();
+  }
+  return progress.status;
+}
+
 void Tree::halt() {
   if (root_ == nullptr) return;
   root_->halt_node();

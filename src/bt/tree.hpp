@@ -1,5 +1,7 @@
 #pragma once
 // An instantiated tree: owns its nodes, blackboards and context (clock, observers).
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -13,6 +15,17 @@
 #include "bt/tree_node.hpp"
 
 namespace c2f::bt {
+
+/// How far Tree::tick_while_running got: kept up to date as it goes, so it is also valid after
+/// the loop threw.
+struct TickProgress {
+  /// The status the last tick that returned gave (IDLE if none did).
+  NodeStatus status = NodeStatus::kIdle;
+  /// Ticks started, the one that threw included.
+  std::int64_t ticks = 0;
+  /// The ticks among them that followed a wake-up request (no pause before them).
+  std::int64_t wake_up_ticks = 0;
+};
 
 /// Not thread-safe: tick, halt and observe from one thread. Move-only; destroying a RUNNING
 /// tree halts it first.
@@ -39,6 +52,14 @@ class Tree {
   /// IfThenElse, goes to IDLE too), then resets the root. `_onHalted` scripts run for each
   /// node halted, as in BT.CPP.
   void halt();
+  /// BT.CPP tickWhileRunning: tick_once() until the root returns anything but RUNNING or
+  /// `max_ticks` ticks have started (negative: no limit). Before every tick but the first,
+  /// unless the tick before it asked for a wake-up, calls `pause()`: the ticker's sleep (where
+  /// it advances its world and clock, or waits). `progress` starts from zero and is updated
+  /// before each tick. Exceptions from nodes or from `pause` propagate with the tree as it was
+  /// (the caller should halt() it). Returns the last tick's status (IDLE when max_ticks is 0).
+  NodeStatus tick_while_running(const std::function<void()>& pause, std::int64_t max_ticks,
+                                TickProgress& progress);
 
   Blackboard::Ptr root_blackboard() const { return root_blackboard_; }
   void add_observer(std::shared_ptr<TransitionObserver> observer) { context_->add_observer(std::move(observer)); }
