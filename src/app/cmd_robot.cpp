@@ -6,6 +6,7 @@
 // bad options.
 #include <fmt/format.h>
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -27,6 +28,50 @@ struct CheckOptions {
   double listen_s = 1.0;
   bool json = false;
 };
+
+/// What `c2f robot check` found, for the text report.
+struct CheckFindings {
+  long long mode;
+  std::array<double, 4> pose;
+  mg::AlarmReport alarms;
+  std::string firmware;
+  double rate_hz;
+  mg::FeedbackPacket p;
+  int speed_factor;
+  int expected_period_ms;
+  bool alarm;
+};
+
+void print_check(const CheckOptions& o, const CheckFindings& f) {
+  const mg::FeedbackPacket& p = f.p;
+  const auto& pose = f.pose;
+  const long long mode = f.mode;
+  const double rate_hz = f.rate_hz;
+  const int speed_factor = f.speed_factor, expected_period_ms = f.expected_period_ms;
+  const bool alarm = f.alarm;
+  const auto& alarms = f.alarms;
+  const std::string& firmware = f.firmware;
+    fmt::print("MG400 at {} (dashboard {}, motion {}, feedback {})\n", o.endpoint.host, o.endpoint.dashboard_port,
+               o.endpoint.motion_port, o.endpoint.feedback_port);
+    fmt::print("  mode      {}\n", mg::robot_mode_name(mode));
+    fmt::print("  pose      x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg (GetPose)\n", pose[0], pose[1], pose[2],
+               pose[3]);
+    fmt::print("  feedback  {:.0f} packets/s, test value ok, mode {}, enabled {}, running {}, error {}\n", rate_hz,
+               p.robot_mode, p.enabled ? "yes" : "no", p.running ? "yes" : "no", p.error ? "YES" : "no");
+    fmt::print("            tool x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg\n", p.tool_actual[0], p.tool_actual[1],
+               p.tool_actual[2], p.tool_actual[3]);
+    fmt::print("            SpeedFactor {} (SpeedScaling {}), queue {}{}, User {} Tool {}, RobotType {}{}\n",
+               speed_factor > 0 ? fmt::format("{} %", speed_factor) : std::string("unknown"), p.speed_scaling,
+               p.queue_running ? "running" : "STOPPED", p.queue_paused ? " (paused)" : "", p.user, p.tool,
+               p.robot_type, p.robot_type == 1 ? " (MG400)" : "");
+    fmt::print("            expected every {} ms on port {}\n", expected_period_ms, o.endpoint.feedback_port);
+    fmt::print("  alarms    {}\n", mg::describe(alarms));
+    fmt::print("  firmware  {}\n", firmware);
+    if (alarm) fmt::print("  ALARM: clear its cause, then ClearError + Continue (`c2f run ... --clear-error`)\n");
+    if (!p.queue_running && !alarm) {
+      fmt::print("  the motion queue is stopped: `c2f run ... --clear-error` sends Continue\n");
+    }
+}
 
 int run_check(const CheckOptions& o) {
   nlohmann::ordered_json out;
@@ -99,26 +144,7 @@ int run_check(const CheckOptions& o) {
                          {"expected_period_ms", expected_period_ms}};
       fmt::print("{}\n", out.dump());
     } else {
-      fmt::print("MG400 at {} (dashboard {}, motion {}, feedback {})\n", o.endpoint.host, o.endpoint.dashboard_port,
-                 o.endpoint.motion_port, o.endpoint.feedback_port);
-      fmt::print("  mode      {}\n", mg::robot_mode_name(mode));
-      fmt::print("  pose      x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg (GetPose)\n", pose[0], pose[1], pose[2],
-                 pose[3]);
-      fmt::print("  feedback  {:.0f} packets/s, test value ok, mode {}, enabled {}, running {}, error {}\n", rate_hz,
-                 p.robot_mode, p.enabled ? "yes" : "no", p.running ? "yes" : "no", p.error ? "YES" : "no");
-      fmt::print("            tool x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg\n", p.tool_actual[0], p.tool_actual[1],
-                 p.tool_actual[2], p.tool_actual[3]);
-      fmt::print("            SpeedFactor {} (SpeedScaling {}), queue {}{}, User {} Tool {}, RobotType {}{}\n",
-                 speed_factor > 0 ? fmt::format("{} %", speed_factor) : std::string("unknown"), p.speed_scaling,
-                 p.queue_running ? "running" : "STOPPED", p.queue_paused ? " (paused)" : "", p.user, p.tool,
-                 p.robot_type, p.robot_type == 1 ? " (MG400)" : "");
-      fmt::print("            expected every {} ms on port {}\n", expected_period_ms, o.endpoint.feedback_port);
-      fmt::print("  alarms    {}\n", mg::describe(alarms));
-      fmt::print("  firmware  {}\n", firmware);
-      if (alarm) fmt::print("  ALARM: clear its cause, then ClearError + Continue (`c2f run ... --clear-error`)\n");
-      if (!p.queue_running && !alarm) {
-        fmt::print("  the motion queue is stopped: `c2f run ... --clear-error` sends Continue\n");
-      }
+      print_check(o, {mode, pose, alarms, firmware, rate_hz, p, speed_factor, expected_period_ms, alarm});
     }
     return ok ? kExitSuccess : kExitTaskFailed;
   } catch (const std::exception& e) {

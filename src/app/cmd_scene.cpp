@@ -63,104 +63,74 @@ void probe_first_object(sim::SimRobot& robot) {
   robot.wait_until_still(1.0);
 }
 
-int run_scene(const SceneOptions& o) {
-  sim::Scene scene;
-  try {
-    scene = sim::load_scene(o.scene_file);
-    if (!o.object.empty()) sim::set_object_type(scene, 0, o.object);
-    if (!o.initial.empty()) sim::set_object_at_initial_pose(scene, 0, o.initial);
-    if (!o.realism.empty()) sim::set_realism_profile(scene, o.realism);
-  } catch (const sim::InputError& e) {
-    fmt::print(stderr, "c2f scene: {}\n", e.what());
-    return kExitBadInput;
-  }
-  std::optional<sim::StraightPush> push;
-  if (!o.push.empty()) {
-    const auto v = sim::parse_tuple(o.push);
-    if (!v || v->size() != 4 || (*v)[3] <= 0) {
-      fmt::print(stderr, "c2f scene: --push: expected \"x_mm;y_mm;heading_deg;distance_mm\" with distance > 0, got '{}'\n", o.push);
-      return kExitBadInput;
-    }
-    if (!(o.speed_mm_s > 0)) {
-      fmt::print(stderr, "c2f scene: --speed: must be > 0 mm/s\n");
-      return kExitBadInput;
-    }
-    push = sim::StraightPush{mm_to_m((*v)[0]), mm_to_m((*v)[1]), deg_to_rad((*v)[2]), mm_to_m((*v)[3]), mm_to_m(o.speed_mm_s), 1.0};
-  }
-  std::optional<geometry::Pose4> look;
-  if (!o.look.empty()) {
-    const auto v = sim::parse_tuple(o.look);
-    if (!v || v->size() != 4) {
-      fmt::print(stderr, "c2f scene: --look: expected \"x_mm;y_mm;z_mm;r_deg\", got '{}'\n", o.look);
-      return kExitBadInput;
-    }
-    look = geometry::Pose4{mm_to_m((*v)[0]), mm_to_m((*v)[1]), mm_to_m((*v)[2]), deg_to_rad((*v)[3])};
-  }
+/// Bad input found after the scene loaded: printed as "c2f scene: <message>", exit code 2.
+struct SceneBadInput {
+  std::string message;
+};
 
-  const std::uint64_t seed = o.seed.value_or(scene.seed);
-  const std::string realism = sim::realism_label(scene.realism);
-  sim::SimRobot robot(scene, seed);
-  const auto wall_start = std::chrono::steady_clock::now();
-
-  // The camera looks from --look, or from the home height straight above the first object.
-  if (!o.camera.empty()) {
-    const geometry::Pose2 first = robot.world().object_pose(0);
-    const geometry::Pose4 from = look.value_or(geometry::Pose4{first.x_m, first.y_m, scene.arm.home.z_m, 0.0});
-    if (auto r = robot.reset_end_effector(from); !r) {
-      fmt::print(stderr, "c2f scene: camera pose refused: {}\n", r.reason);
-      return kExitBadInput;
-    }
-    cv::Mat camera = robot.camera_image();
-    sim::draw_caption(camera, "realism: " + realism);
-    write_png(o.camera, camera);
-    robot.reset_end_effector(scene.arm.home);
+/// --push "x_mm;y_mm;heading_deg;distance_mm" at --speed; nullopt without --push.
+std::optional<sim::StraightPush> parse_push(const SceneOptions& o) {
+  if (o.push.empty()) return std::nullopt;
+  const auto v = sim::parse_tuple(o.push);
+  if (!v || v->size() != 4 || (*v)[3] <= 0) {
+    throw SceneBadInput{fmt::format(
+        "--push: expected \"x_mm;y_mm;heading_deg;distance_mm\" with distance > 0, got '{}'", o.push)};
   }
+  if (!(o.speed_mm_s > 0)) throw SceneBadInput{"--speed: must be > 0 mm/s"};
+  return sim::StraightPush{mm_to_m((*v)[0]), mm_to_m((*v)[1]), deg_to_rad((*v)[2]), mm_to_m((*v)[3]),
+                           mm_to_m(o.speed_mm_s), 1.0};
+}
 
-  std::vector<sim::Overlay> overlays;
-  if (push) {
-    sim::Overlay dome{{}, cv::Scalar(0, 140, 255), 2, false, "sensor dome path"};
-    sim::Overlay object{{}, cv::Scalar(200, 60, 0), 2, false, "object path"};
-    const double step = 0.005;  // trajectory sample spacing along the push (m)
-    const geometry::Pose4 start = sim::flange_for_dome(scene, push->x_m, push->y_m, push->heading_rad);
-    if (auto r = robot.reset_end_effector(start); !r) {
-      fmt::print(stderr, "c2f scene: --push start refused: {}\n", r.reason);
-      return kExitBadInput;
-    }
-    const geometry::Pose4 end = sim::flange_for_dome(scene, push->x_m + push->distance_m * std::cos(push->heading_rad),
-                                                     push->y_m + push->distance_m * std::sin(push->heading_rad), push->heading_rad);
-    if (auto r = robot.move_linear(end, push->speed_m_s); !r) {
-      fmt::print(stderr, "c2f scene: --push refused: {}\n", r.reason);
-      return kExitBadInput;
-    }
-    double next_sample = 0;
-    while (robot.is_moving() && robot.fault().empty()) {
-      robot.step();
-      const Eigen::Vector3d s = robot.world().X_TableSensor().translation();
-      if (robot.now_s() >= next_sample) {
-        dome.points_m.emplace_back(s.x(), s.y());
-        object.points_m.push_back(robot.world().object_pose(0).position());
-        next_sample = robot.now_s() + step / push->speed_m_s;
-      }
-    }
-    robot.advance(push->settle_s);
-    object.points_m.push_back(robot.world().object_pose(0).position());
-    overlays = {dome, object};
-  }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+/// --look "x_mm;y_mm;z_mm;r_deg"; nullopt without it.
+std::optional<geometry::Pose4> parse_look(const SceneOptions& o) {
+  if (o.look.empty()) return std::nullopt;
+  const auto v = sim::parse_tuple(o.look);
+  if (!v || v->size() != 4) throw SceneBadInput{fmt::format("--look: expected \"x_mm;y_mm;z_mm;r_deg\", got '{}'", o.look)};
+  return geometry::Pose4{mm_to_m((*v)[0]), mm_to_m((*v)[1]), mm_to_m((*v)[2]), deg_to_rad((*v)[3])};
+}
 
-  if (!o.overview.empty()) {
-    std::vector<sim::PoseMarker> markers;
-    if (scene.objects.size() == 1)
-      for (const auto& t : scene.targets) {
-        markers.push_back({robot.world().object_spec(0), t.pose, sim::kTargetColour, t.name + " target"});
-      }
-    const sim::OverviewCaption caption{
-        fmt::format("scene '{}' ({}), seed {}, realism {}", scene.name, o.scene_file, seed, realism),
-        push ? fmt::format("after an open-loop push of {:.0f} mm: {:.2f} s simulated{}", m_to_mm(push->distance_m),
-                           robot.now_s(), robot.fault().empty() ? "" : "; fault: " + robot.fault())
-             : std::string("as loaded, before any motion")};
-    write_png(o.overview, sim::render_overview(robot.world().snapshot(), overlays, markers, caption));
+/// --camera: the eye-in-hand picture from --look, or from the home height straight above the
+/// first object; the arm goes home after.
+void write_camera(sim::SimRobot& robot, const sim::Scene& scene, const SceneOptions& o,
+                  const std::optional<geometry::Pose4>& look, const std::string& realism) {
+  const geometry::Pose2 first = robot.world().object_pose(0);
+  const geometry::Pose4 from = look.value_or(geometry::Pose4{first.x_m, first.y_m, scene.arm.home.z_m, 0.0});
+  if (auto r = robot.reset_end_effector(from); !r) throw SceneBadInput{"camera pose refused: " + r.reason};
+  cv::Mat camera = robot.camera_image();
+  sim::draw_caption(camera, "realism: " + realism);
+  write_png(o.camera, camera);
+  robot.reset_end_effector(scene.arm.home);
+}
+
+/// Runs the open-loop push; returns the dome's and the object's paths for the overview.
+std::vector<sim::Overlay> run_push(sim::SimRobot& robot, const sim::Scene& scene, const sim::StraightPush& push) {
+  sim::Overlay dome{{}, cv::Scalar(0, 140, 255), 2, false, "sensor dome path"};
+  sim::Overlay object{{}, cv::Scalar(200, 60, 0), 2, false, "object path"};
+  const double step = 0.005;  // trajectory sample spacing along the push (m)
+  const geometry::Pose4 start = sim::flange_for_dome(scene, push.x_m, push.y_m, push.heading_rad);
+  if (auto r = robot.reset_end_effector(start); !r) throw SceneBadInput{"--push start refused: " + r.reason};
+  const geometry::Pose4 end = sim::flange_for_dome(scene, push.x_m + push.distance_m * std::cos(push.heading_rad),
+                                                   push.y_m + push.distance_m * std::sin(push.heading_rad),
+                                                   push.heading_rad);
+  if (auto r = robot.move_linear(end, push.speed_m_s); !r) throw SceneBadInput{"--push refused: " + r.reason};
+  double next_sample = 0;
+  while (robot.is_moving() && robot.fault().empty()) {
+    robot.step();
+    const Eigen::Vector3d s = robot.world().X_TableSensor().translation();
+    if (robot.now_s() >= next_sample) {
+      dome.points_m.emplace_back(s.x(), s.y());
+      object.points_m.push_back(robot.world().object_pose(0).position());
+      next_sample = robot.now_s() + step / push.speed_m_s;
+    }
   }
+  robot.advance(push.settle_s);
+  object.points_m.push_back(robot.world().object_pose(0).position());
+  return {dome, object};
+}
+
+/// The objects' poses, as JSON (--json) or one line each.
+void print_scene_report(const sim::SimRobot& robot, const sim::Scene& scene, const SceneOptions& o,
+                        std::uint64_t seed, const std::string& realism, bool pushed, double wall_s) {
   if (o.json) {
     nlohmann::json j;
     j["objects"] = nlohmann::json::array();
@@ -176,28 +146,69 @@ int run_scene(const SceneOptions& o) {
     j["realism"] = realism;
     if (!robot.fault().empty()) j["fault"] = robot.fault();
     fmt::print("{}\n", j.dump(2));
-  } else {
-    fmt::print("scene '{}' (seed {}, realism {}): {} object(s), {} wall(s)\n", scene.name, seed, realism,
-               robot.world().object_count(), scene.walls.size());
-    for (std::size_t i = 0; i < robot.world().object_count(); ++i) {
-      const geometry::Pose2 p = robot.world().object_pose(i);
-      fmt::print("  {:<12} {:<14} x {:7.1f} mm  y {:7.1f} mm  theta {:7.2f} deg\n", robot.world().object_name(i),
-                 sim::shape_name(robot.world().object_spec(i).shape), m_to_mm(p.x_m), m_to_mm(p.y_m), rad_to_deg(p.theta_rad));
-    }
-    if (push) fmt::print("push: {:.3f} s simulated in {:.3f} s wall\n", robot.now_s(), wall_s);
+    return;
   }
-  // Last: the tactile picture may press on (and move) the first object.
-  if (!o.tactile.empty()) {
-    if (!push) probe_first_object(robot);
-    cv::Mat t = robot.tactile_image(), big;
-    cv::resize(t, big, cv::Size(256, 256), 0, 0, cv::INTER_NEAREST);
-    sim::draw_caption(big, "realism: " + realism);
-    write_png(o.tactile, big);
+  fmt::print("scene '{}' (seed {}, realism {}): {} object(s), {} wall(s)\n", scene.name, seed, realism,
+             robot.world().object_count(), scene.walls.size());
+  for (std::size_t i = 0; i < robot.world().object_count(); ++i) {
+    const geometry::Pose2 p = robot.world().object_pose(i);
+    fmt::print("  {:<12} {:<14} x {:7.1f} mm  y {:7.1f} mm  theta {:7.2f} deg\n", robot.world().object_name(i),
+               sim::shape_name(robot.world().object_spec(i).shape), m_to_mm(p.x_m), m_to_mm(p.y_m),
+               rad_to_deg(p.theta_rad));
   }
+  if (pushed) fmt::print("push: {:.3f} s simulated in {:.3f} s wall\n", robot.now_s(), wall_s);
+}
 
-  if (!robot.fault().empty()) {
-    fmt::print(stderr, "c2f scene: physics fault: {}\n", robot.fault());
-    return kExitTaskFailed;
+int run_scene(const SceneOptions& o) {
+  sim::Scene scene;
+  try {
+    scene = sim::load_scene(o.scene_file);
+    if (!o.object.empty()) sim::set_object_type(scene, 0, o.object);
+    if (!o.initial.empty()) sim::set_object_at_initial_pose(scene, 0, o.initial);
+    if (!o.realism.empty()) sim::set_realism_profile(scene, o.realism);
+  } catch (const sim::InputError& e) {
+    fmt::print(stderr, "c2f scene: {}\n", e.what());
+    return kExitBadInput;
+  }
+  try {
+    const std::optional<sim::StraightPush> push = parse_push(o);
+    const std::optional<geometry::Pose4> look = parse_look(o);
+    const std::uint64_t seed = o.seed.value_or(scene.seed);
+    const std::string realism = sim::realism_label(scene.realism);
+    sim::SimRobot robot(scene, seed);
+    const auto wall_start = std::chrono::steady_clock::now();
+    if (!o.camera.empty()) write_camera(robot, scene, o, look, realism);
+    const std::vector<sim::Overlay> overlays = push ? run_push(robot, scene, *push) : std::vector<sim::Overlay>{};
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (!o.overview.empty()) {
+      std::vector<sim::PoseMarker> markers;
+      if (scene.objects.size() == 1)
+        for (const auto& t : scene.targets) {
+          markers.push_back({robot.world().object_spec(0), t.pose, sim::kTargetColour, t.name + " target"});
+        }
+      const sim::OverviewCaption caption{
+          fmt::format("scene '{}' ({}), seed {}, realism {}", scene.name, o.scene_file, seed, realism),
+          push ? fmt::format("after an open-loop push of {:.0f} mm: {:.2f} s simulated{}", m_to_mm(push->distance_m),
+                             robot.now_s(), robot.fault().empty() ? "" : "; fault: " + robot.fault())
+               : std::string("as loaded, before any motion")};
+      write_png(o.overview, sim::render_overview(robot.world().snapshot(), overlays, markers, caption));
+    }
+    print_scene_report(robot, scene, o, seed, realism, push.has_value(), wall_s);
+    // Last: the tactile picture may press on (and move) the first object.
+    if (!o.tactile.empty()) {
+      if (!push) probe_first_object(robot);
+      cv::Mat t = robot.tactile_image(), big;
+      cv::resize(t, big, cv::Size(256, 256), 0, 0, cv::INTER_NEAREST);
+      sim::draw_caption(big, "realism: " + realism);
+      write_png(o.tactile, big);
+    }
+    if (!robot.fault().empty()) {
+      fmt::print(stderr, "c2f scene: physics fault: {}\n", robot.fault());
+      return kExitTaskFailed;
+    }
+  } catch (const SceneBadInput& e) {
+    fmt::print(stderr, "c2f scene: {}\n", e.message);
+    return kExitBadInput;
   }
   return kExitSuccess;
 }

@@ -234,9 +234,10 @@ std::string canonical_command(const ExperimentOptions& o) {
   return fmt::format("c2f {}", fmt::join(experiment_arguments(o), " "));
 }
 
-int run_experiment(const ExperimentOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const ExperimentOptions o = resolve_defaults(options);
+namespace {
+
+/// --shard, once the options that cannot go with it or with --slurm are checked.
+std::optional<ShardSpec> checked_shard(const ExperimentOptions& o) {
   if (o.trials < 1) throw ExperimentBadInput{fmt::format("--trials {}: must be >= 1", o.trials)};
   if (o.jobs < 1) throw ExperimentBadInput{fmt::format("--jobs {}: must be >= 1", o.jobs)};
   if (o.max_trials < 0) throw ExperimentBadInput{fmt::format("--max-trials {}: must be >= 0", o.max_trials)};
@@ -247,7 +248,12 @@ int run_experiment(const ExperimentOptions& options) {
     if (o.no_db) throw ExperimentBadInput{"--no-db: not with --slurm (the shards write DIR/shard_K.db)"};
     if (o.shards < 1) throw ExperimentBadInput{fmt::format("--shards {}: must be >= 1", o.shards)};
   }
+  return shard;
+}
 
+/// The scene with --realism, checked to take every object of --objects (and, for the fine
+/// protocol, to name initial poses).
+sim::Scene load_experiment_scene(const ExperimentOptions& o) {
   sim::Scene scene;
   try {
     scene = sim::load_scene(o.scene_file);
@@ -262,21 +268,112 @@ int run_experiment(const ExperimentOptions& options) {
   if (o.protocol == Protocol::kFine && scene.initial_poses.empty()) {
     throw ExperimentBadInput{fmt::format("{}: the fine protocol needs <InitialPose name=... pose=.../> entries", o.scene_file)};
   }
+  return scene;
+}
+
+/// Runs the trials `todo` (o.jobs at a time), logging each in plan order with progress lines;
+/// returns how many ran.
+int run_and_log(const ExperimentOptions& o, const sim::Scene& scene, const std::vector<TrialSpec>& todo,
+                const std::map<std::string, const TrialSetup*>& setup_of, const char* label, db::TrialLogger& logger) {
+  int ran = 0;
+  Progress progress(label, static_cast<int>(todo.size()));
+  try {
+    run_trials(
+        todo, o.jobs,
+        [&](const TrialSpec& spec) { return run_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method)); },
+        [&](const TrialSpec& spec, const std::string& reason) {
+          return lost_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method), reason);
+        },
+        [&](const TrialSpec&, TrialOutcome&& outcome) {
+          const bool ok = outcome.result.status == db::TrialStatus::kSuccess;
+          log_outcome(logger, std::move(outcome));
+          ++ran;
+          progress.advance(!ok);
+        });
+  } catch (const db::DbError& e) {
+    throw ExperimentBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
+  }
+  return ran;
+}
+
+/// How much of the plan a run did.
+struct RunCounts {
+  int ran = 0;              ///< trials run now
+  std::size_t logged = 0;   ///< trials in the database, with those of earlier (resumed) runs
+  std::size_t planned = 0;  ///< trials of the plan (the shard's)
+  bool complete = false;
+  double wall_s = 0;
+};
+
+/// The text report: the paper's table with the reference rows (unless --no-paper), the
+/// failures, and where the run was logged.
+void print_results(const ExperimentOptions& o, db::Database& database, std::int64_t run_id, const RunCounts& counts) {
+  const char* label = o.protocol == Protocol::kCoarse ? "coarse" : "fine";
+  const int ran = counts.ran;
+  const double wall_s = counts.wall_s;
+  if (o.protocol == Protocol::kCoarse) {
+    const auto reference = paper_table2(o.objects);
+    fmt::print("{}", db::format_table2(db::table2_summary(database, run_id), o.paper ? &reference : nullptr, "paper"));
+  } else {
+    const auto reference = paper_table3(o.objects);
+    fmt::print("{}", db::format_table3(db::table3_summary(database, run_id), o.paper ? &reference : nullptr, "paper",
+                                       o.one_sided));
+  }
+  if (o.paper) fmt::print("{}", paper_reference_note(o.objects));
+  fmt::print("{}", failure_summary(database, run_id));
+    if (o.no_db) {
+    fmt::print("{} trials in {:.1f} s wall (not logged: --no-db)\n", ran, wall_s);
+  } else {
+    fmt::print("run {} in {}: {} trials run now, {}/{} logged, {:.1f} s wall{}\n", run_id, o.db_file, ran, counts.logged,
+               counts.planned, wall_s,
+               counts.complete ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table", label[0] == 'c' ? 2 : 3,
+                                      run_id, o.one_sided ? " --one-sided" : "")
+                        : "; unfinished: continue with --resume");
+  }
+}
+
+/// Each method's setup by name, each loaded once on the first trial's scene (bad input throws).
+std::map<std::string, const TrialSetup*> checked_setups(const ExperimentOptions& o, const sim::Scene& scene,
+                                                        const std::vector<MethodSetup>& setups, const TrialSpec& first) {
+  std::map<std::string, const TrialSetup*> setup_of;
+  for (const MethodSetup& m : setups) {
+    setup_of[m.method] = &m.setup;
+    try {
+      check_trial_setup(trial_scene(o, scene, first), m.setup);
+    } catch (const std::exception& e) {
+      throw ExperimentBadInput{e.what()};
+    }
+  }
+  return setup_of;
+}
+
+/// The line that says what is about to run (text output only).
+void print_plan(const ExperimentOptions& o, const sim::Scene& scene, std::size_t planned, std::size_t full_plan,
+                const std::optional<ShardSpec>& shard, std::int64_t resumed_run, std::size_t done) {
+  const char* label = o.protocol == Protocol::kCoarse ? "coarse" : "fine";
+  fmt::print("c2f experiment {}: {} trials ({} object(s) x {}{} trials{}), seed {}, realism {}, {} job(s){}\n", label,
+             planned, o.objects.size(),
+             o.protocol == Protocol::kFine ? fmt::format("{} method(s) x ", o.methods.size()) : "", o.trials,
+             shard ? fmt::format("; shard {} of the {}", to_string(*shard), full_plan) : "", o.seed,
+             sim::realism_label(scene.realism), o.jobs,
+             resumed_run != 0 ? fmt::format("; resuming run {} ({} trials already logged)", resumed_run, done) : "");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_experiment(const ExperimentOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ExperimentOptions o = resolve_defaults(options);
+  const std::optional<ShardSpec> shard = checked_shard(o);
+  const sim::Scene scene = load_experiment_scene(o);
 
   const std::vector<TrialSpec> full_plan = o.protocol == Protocol::kCoarse
                                                ? coarse_plan(o.objects, o.trials, o.seed)
                                                : fine_plan(o.objects, o.methods, o.trials, scene.initial_poses, o.seed);
   const std::vector<TrialSpec> plan = shard ? shard_plan(full_plan, *shard) : full_plan;
   const std::vector<MethodSetup> setups = make_setups(o, scene);
-  std::map<std::string, const TrialSetup*> setup_of;
-  for (const MethodSetup& m : setups) {
-    setup_of[m.method] = &m.setup;
-    try {
-      check_trial_setup(trial_scene(o, scene, full_plan.front()), m.setup);
-    } catch (const std::exception& e) {
-      throw ExperimentBadInput{e.what()};
-    }
-  }
+  const std::map<std::string, const TrialSetup*> setup_of = checked_setups(o, scene, setups, full_plan.front());
 
   const std::string sweep_command = canonical_command(o);
   if (!o.slurm_dir.empty()) return write_slurm_sweep(o, experiment_arguments(o), sweep_command, full_plan.size());
@@ -325,35 +422,8 @@ int run_experiment(const ExperimentOptions& options) {
   if (o.max_trials > 0 && static_cast<int>(todo.size()) > o.max_trials) todo.resize(static_cast<std::size_t>(o.max_trials));
 
   const char* label = o.protocol == Protocol::kCoarse ? "coarse" : "fine";
-  if (!o.json) {
-    fmt::print("c2f experiment {}: {} trials ({} object(s) x {}{} trials{}), seed {}, realism {}, {} job(s){}\n", label,
-               plan.size(), o.objects.size(),
-               o.protocol == Protocol::kFine ? fmt::format("{} method(s) x ", o.methods.size()) : "", o.trials,
-               shard ? fmt::format("; shard {} of the {}", to_string(*shard), full_plan.size()) : "", o.seed,
-               sim::realism_label(scene.realism), o.jobs,
-               resumed ? fmt::format("; resuming run {} ({} trials already logged)", logger->run_id(), done.size()) : "");
-    std::fflush(stdout);
-  }
-  int ran = 0;
-  {
-    Progress progress(label, static_cast<int>(todo.size()));
-    try {
-      run_trials(
-          todo, o.jobs,
-          [&](const TrialSpec& spec) { return run_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method)); },
-          [&](const TrialSpec& spec, const std::string& reason) {
-            return lost_trial(spec, trial_scene(o, scene, spec), *setup_of.at(spec.method), reason);
-          },
-          [&](const TrialSpec&, TrialOutcome&& outcome) {
-            const bool ok = outcome.result.status == db::TrialStatus::kSuccess;
-            log_outcome(*logger, std::move(outcome));
-            ++ran;
-            progress.advance(!ok);
-          });
-    } catch (const db::DbError& e) {
-      throw ExperimentBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
-    }
-  }
+  if (!o.json) print_plan(o, scene, plan.size(), full_plan.size(), shard, resumed ? logger->run_id() : 0, done.size());
+  const int ran = run_and_log(o, scene, todo, setup_of, label, *logger);
   const bool complete = done.size() + static_cast<std::size_t>(ran) == plan.size();
   if (complete) logger->finish_run(db::RunStatus::kFinished);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -366,26 +436,7 @@ int run_experiment(const ExperimentOptions& options) {
     fmt::print("{}\n", out.dump());
     return 0;
   }
-  if (o.protocol == Protocol::kCoarse) {
-    const auto reference = paper_table2(o.objects);
-    fmt::print("{}", db::format_table2(db::table2_summary(*database, run_id), o.paper ? &reference : nullptr, "paper"));
-  } else {
-    const auto reference = paper_table3(o.objects);
-    fmt::print("{}", db::format_table3(db::table3_summary(*database, run_id), o.paper ? &reference : nullptr, "paper",
-                                       o.one_sided));
-  }
-  if (o.paper) fmt::print("{}", paper_reference_note(o.objects));
-  fmt::print("{}", failure_summary(*database, run_id));
-  const std::size_t logged = done.size() + static_cast<std::size_t>(ran);
-  if (o.no_db) {
-    fmt::print("{} trials in {:.1f} s wall (not logged: --no-db)\n", ran, wall_s);
-  } else {
-    fmt::print("run {} in {}: {} trials run now, {}/{} logged, {:.1f} s wall{}\n", run_id, o.db_file, ran, logged,
-               plan.size(), wall_s,
-               complete ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table", label[0] == 'c' ? 2 : 3,
-                                      run_id, o.one_sided ? " --one-sided" : "")
-                        : "; unfinished: continue with --resume");
-  }
+  print_results(o, *database, run_id, {ran, done.size() + static_cast<std::size_t>(ran), plan.size(), complete, wall_s});
   return 0;
 }
 
