@@ -1,7 +1,5 @@
 #include "app/mg400_backend.hpp"
 
-#include "app/run_setup.hpp"
-
 #include <fmt/format.h>
 
 #include <chrono>
@@ -12,19 +10,15 @@
 #include <sstream>
 #include <thread>
 
+#include "app/blackboard_target.hpp"
 #include "app/commands.hpp"
-#include "app/executor.hpp"
 #include "app/run_setup.hpp"
 #include "app/skill_event_rows.hpp"
-#include "bt/console_logger.hpp"
-#include "bt/factory.hpp"
-#include "bt/load_error.hpp"
-#include "db/bt_observer.hpp"
-#include "db/database.hpp"
+#include "app/trial_reason.hpp"
+#include "app/trial_session.hpp"
 #include "db/trial_logger.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
-#include "nodes/register_skills.hpp"
 #include "robot/camera/aruco_tracker.hpp"
 #include "robot/camera/eye_in_hand_camera.hpp"
 #include "robot/camera/tactip_sensor.hpp"
@@ -39,11 +33,6 @@ using geometry::mm_to_m;
 using geometry::rad_to_deg;
 namespace mg = robot::mg400;
 namespace cam = robot::camera;
-
-/// Thrown between ticks when the robot reports a fault: the executor halts the tree.
-struct RobotFault {
-  std::string reason;
-};
 
 
 /// Skill events and pushing samples to the database. On the real cell there is no ground
@@ -132,6 +121,178 @@ std::pair<double, double> parse_wrist_range(const std::string& text) {
   return {lo, hi};
 }
 
+void check_mg400_options(const Mg400RunOptions& o) {
+  if (o.endpoint.host.empty()) throw SimBadInput{"--backend mg400 needs --ip ADDRESS"};
+  if (!(o.max_speed_mm_s > 0) || !(o.full_speed_mm_s > 0)) {
+    throw SimBadInput{"--max-speed-mm-s and --full-speed-mm-s must be > 0"};
+  }
+  if (!o.camera.empty() && o.calibration.empty()) throw SimBadInput{"--camera needs --calibration FILE"};
+  if (std::isnan(o.table_z_mm)) {
+    throw SimBadInput{"--backend mg400 needs --table-z-mm Z: the table surface's height in the robot base frame "
+                      "(measure it; the z limits are above the table, README 'Calibration')"};
+  }
+}
+
+/// The eye-in-hand camera and the TacTip, when given; a bad file is bad input, reported before
+/// anything moves.
+struct Sensors {
+  std::unique_ptr<cam::EyeInHandCamera> camera;
+  std::unique_ptr<cam::TactipSensor> tactile;
+};
+
+Sensors open_sensors(const Mg400RunOptions& o) {
+  Sensors s;
+  try {
+    if (!o.camera.empty()) s.camera = std::make_unique<cam::EyeInHandCamera>(o.camera, o.calibration);
+    if (!o.tactile.empty()) {
+      cam::TactipPreprocess pre;
+      if (!o.tactile_crop.empty()) pre.crop_px = parse_crop(o.tactile_crop);
+      pre.output_size_px = o.tactile_size_px;
+      std::unique_ptr<cam::RealToSimModel> model;
+      if (!o.tactile_model.empty()) model = std::make_unique<cam::RealToSimModel>(o.tactile_model);
+      s.tactile = std::make_unique<cam::TactipSensor>(std::make_unique<cam::VideoSource>(o.tactile), pre,
+                                                      std::move(model), robot::TactileCalibration{});
+    }
+  } catch (const cam::SensorError& e) {
+    throw SimBadInput{e.what()};
+  } catch (const cam::CalibrationError& e) {
+    throw SimBadInput{e.what()};
+  }
+  return s;
+}
+
+mg::Mg400Config mg400_config(const Mg400RunOptions& o) {
+  const auto [wrist_min_deg, wrist_max_deg] = parse_wrist_range(o.wrist_range);
+  mg::Mg400Config config;
+  config.endpoint = o.endpoint;
+  config.table_z_in_base_m = mm_to_m(o.table_z_mm);
+  config.limits.max_linear_speed_m_s = mm_to_m(o.max_speed_mm_s);
+  config.full_scale_linear_speed_m_s = mm_to_m(o.full_speed_mm_s);
+  config.speed_factor_percent = o.speed_factor > 0 ? std::optional<int>(o.speed_factor) : std::nullopt;
+  config.accel_linear_percent = o.accel_percent;
+  config.user_frame = o.user_frame;
+  config.tool_frame = o.tool_frame;
+  config.wrist_min_deg = wrist_min_deg;
+  config.wrist_max_deg = wrist_max_deg;
+  config.feedback_period = std::chrono::milliseconds(o.feedback_period_ms);
+  config.clear_error_on_start = o.clear_error;
+  return config;
+}
+
+/// The connected robot, its set-up on stderr; null (the reason on stderr) when it cannot connect.
+std::unique_ptr<mg::Mg400Robot> connect(const Mg400RunOptions& o, const mg::Mg400Config& config, Sensors sensors) {
+  std::unique_ptr<mg::Mg400Robot> robot;
+  try {
+    robot = std::make_unique<mg::Mg400Robot>(config, std::move(sensors.camera), std::move(sensors.tactile));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "MG400 at {}: {}\n", o.endpoint.host, e.what());
+    return nullptr;
+  }
+  fmt::print(stderr, "MG400 at {}: SpeedFactor {} % ({}), User {} Tool {}, AccL {}, feedback every {} ms\n",
+             o.endpoint.host, robot->speed_factor_percent(), o.speed_factor > 0 ? "sent" : "read from the controller",
+             o.user_frame, o.tool_frame, o.accel_percent, robot->config().feedback_period.count());
+  return robot;
+}
+
+/// Wall-clock pacing between ticks; the fault check runs every 2 ms while waiting, so a fault
+/// halts the tree (and its skills stop the arm) within one tick period at most.
+BetweenTicksHook paced_fault_watch(const mg::Mg400Robot& robot) {
+  auto next_tick = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  return [&robot, next_tick](double period_s) {
+    *next_tick +=
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s));
+    do {
+      if (std::string f = robot.fault(); !f.empty()) throw RobotStop{std::move(f)};
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    } while (std::chrono::steady_clock::now() < *next_tick);
+  };
+}
+
+/// How the run on the arm ended.
+struct Mg400Outcome {
+  db::TrialStatus status = db::TrialStatus::kSuccess;
+  std::string reason;
+  bool faulted = false;  ///< the robot reported a fault
+};
+
+/// The outcome of `run`: a robot fault (with the controller's complete report, and the result
+/// of --recover after an alarm) wins over an error while ticking, which wins over the tree's.
+Mg400Outcome mg400_outcome(const SessionResult& run, mg::Mg400Robot& robot, const Mg400RunOptions& o,
+                           const std::string& last_failure) {
+  Mg400Outcome out;
+  out.faulted = !run.stop_reason.empty();
+  out.reason = out.faulted ? "fault: " + run.stop_reason : run.error;
+  if (!robot.fault().empty()) {
+    out.faulted = true;
+    // The complete report: an alarm's ids arrive one GetErrorID() reply after the fault.
+    out.reason = "fault: " + robot.fault_report(std::chrono::milliseconds(1500));
+    if (o.recover && robot.fault_is_alarm()) {
+      try {
+        out.reason += "; " + robot.recover();
+      } catch (const std::exception& e) {
+        out.reason += fmt::format("; --recover: {}", e.what());
+      }
+    }
+  }
+  const ExecutionResult& result = run.execution;
+  if (out.reason.empty() && result.status != bt::NodeStatus::kSuccess) {
+    out.reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : last_failure;
+    if (out.reason.empty()) out.reason = "the tree returned FAILURE";
+  }
+  out.status = trial_status(result, run.error, out.faulted ? out.reason : std::string());
+  return out;
+}
+
+/// The trial row after it ran: the tracked final pose and its errors against `target`.
+db::TrialResult mg400_result(const Mg400Outcome& outcome, const std::optional<geometry::Pose2>& final_pose,
+                             const std::optional<geometry::Pose2>& target, double symmetry_deg) {
+  db::TrialResult r;
+  if (final_pose) {
+    r.final_pose = pose_mm(*final_pose);
+    if (target) {
+      r.error_x_mm = m_to_mm(final_pose->x_m - target->x_m);
+      r.error_y_mm = m_to_mm(final_pose->y_m - target->y_m);
+      if (symmetry_deg > 0) {
+        if (auto e = geometry::symmetric_angle_error(final_pose->theta_rad, target->theta_rad,
+                                                     deg_to_rad(symmetry_deg))) {
+          r.error_theta_deg = rad_to_deg(*e);
+        }
+      }
+    }
+  }
+  r.status = outcome.status;
+  r.reason = outcome.reason;
+  return r;
+}
+
+void print_mg400_report(const RunRequest& req, const Mg400RunOptions& o, const db::TrialResult& r,
+                        const geometry::Pose4& ee, const std::optional<geometry::Pose2>& final_pose) {
+  const bool success = r.status == db::TrialStatus::kSuccess;
+  if (req.json) {
+    nlohmann::ordered_json out;
+    out["status"] = success ? "SUCCESS" : "FAILURE";
+    out["trial_status"] = db::to_string(r.status);
+    out["ticks"] = r.ticks;
+    out["wall_time_s"] = r.wall_time_s;
+    out["end_effector_mm_deg"] = {m_to_mm(ee.x_m), m_to_mm(ee.y_m), m_to_mm(ee.z_m), rad_to_deg(ee.r_rad)};
+    out["final_pose"] = final_pose ? nlohmann::ordered_json({m_to_mm(final_pose->x_m), m_to_mm(final_pose->y_m),
+                                                             rad_to_deg(final_pose->theta_rad)})
+                                   : nlohmann::ordered_json(nullptr);
+    out["reason"] = success ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.reason);
+    fmt::print("{}\n", out.dump());
+    return;
+  }
+  fmt::print("{} after {} ticks ({:.2f} s wall){}\n", success ? "SUCCESS" : "FAILURE", r.ticks, r.wall_time_s,
+             r.status == db::TrialStatus::kFault ? ": FAULT" : "");
+  if (!success) fmt::print("reason: {}\n", r.reason);
+  fmt::print("  end effector at ({:.1f}, {:.1f}, {:.1f}) mm, r {:.1f} deg\n", m_to_mm(ee.x_m), m_to_mm(ee.y_m),
+             m_to_mm(ee.z_m), rad_to_deg(ee.r_rad));
+  if (final_pose) {
+    fmt::print("  object (marker {}) at ({:.1f}, {:.1f}) mm {:.1f} deg\n", o.marker_id, m_to_mm(final_pose->x_m),
+               m_to_mm(final_pose->y_m), rad_to_deg(final_pose->theta_rad));
+  }
+}
+
 }  // namespace
 
 void add_mg400_options(CLI::App& cmd, Mg400RunOptions& o) {
@@ -191,101 +352,29 @@ void add_mg400_options(CLI::App& cmd, Mg400RunOptions& o) {
 
 int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptions& dbo) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (o.endpoint.host.empty()) throw SimBadInput{"--backend mg400 needs --ip ADDRESS"};
-  if (!(o.max_speed_mm_s > 0) || !(o.full_speed_mm_s > 0)) {
-    throw SimBadInput{"--max-speed-mm-s and --full-speed-mm-s must be > 0"};
-  }
-  if (!o.camera.empty() && o.calibration.empty()) throw SimBadInput{"--camera needs --calibration FILE"};
-  if (std::isnan(o.table_z_mm)) {
-    throw SimBadInput{"--backend mg400 needs --table-z-mm Z: the table surface's height in the robot base frame "
-                      "(measure it; the z limits are above the table, README 'Calibration')"};
-  }
-  const auto [wrist_min_deg, wrist_max_deg] = parse_wrist_range(o.wrist_range);
-
-  // Sensors first: a bad file is bad input, reported before anything moves.
-  std::unique_ptr<cam::EyeInHandCamera> camera;
-  std::unique_ptr<cam::TactipSensor> tactile;
-  try {
-    if (!o.camera.empty()) camera = std::make_unique<cam::EyeInHandCamera>(o.camera, o.calibration);
-    if (!o.tactile.empty()) {
-      cam::TactipPreprocess pre;
-      if (!o.tactile_crop.empty()) pre.crop_px = parse_crop(o.tactile_crop);
-      pre.output_size_px = o.tactile_size_px;
-      std::unique_ptr<cam::RealToSimModel> model;
-      if (!o.tactile_model.empty()) model = std::make_unique<cam::RealToSimModel>(o.tactile_model);
-      tactile = std::make_unique<cam::TactipSensor>(std::make_unique<cam::VideoSource>(o.tactile), pre,
-                                                    std::move(model), robot::TactileCalibration{});
-    }
-  } catch (const cam::SensorError& e) {
-    throw SimBadInput{e.what()};
-  } catch (const cam::CalibrationError& e) {
-    throw SimBadInput{e.what()};
-  }
+  check_mg400_options(o);
+  const mg::Mg400Config config = mg400_config(o);
+  Sensors sensors = open_sensors(o);
   GroundTruth truth(o);
+  const std::unique_ptr<mg::Mg400Robot> robot = connect(o, config, std::move(sensors));
+  if (!robot) return kExitTaskFailed;
 
-  mg::Mg400Config config;
-  config.endpoint = o.endpoint;
-  config.table_z_in_base_m = mm_to_m(o.table_z_mm);
-  config.limits.max_linear_speed_m_s = mm_to_m(o.max_speed_mm_s);
-  config.full_scale_linear_speed_m_s = mm_to_m(o.full_speed_mm_s);
-  config.speed_factor_percent = o.speed_factor > 0 ? std::optional<int>(o.speed_factor) : std::nullopt;
-  config.accel_linear_percent = o.accel_percent;
-  config.user_frame = o.user_frame;
-  config.tool_frame = o.tool_frame;
-  config.wrist_min_deg = wrist_min_deg;
-  config.wrist_max_deg = wrist_max_deg;
-  config.feedback_period = std::chrono::milliseconds(o.feedback_period_ms);
-  config.clear_error_on_start = o.clear_error;
-  std::unique_ptr<mg::Mg400Robot> robot;
-  try {
-    robot = std::make_unique<mg::Mg400Robot>(config, std::move(camera), std::move(tactile));
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "MG400 at {}: {}\n", o.endpoint.host, e.what());
-    return kExitTaskFailed;
-  }
-  fmt::print(stderr, "MG400 at {}: SpeedFactor {} % ({}), User {} Tool {}, AccL {}, feedback every {} ms\n",
-             o.endpoint.host, robot->speed_factor_percent(), o.speed_factor > 0 ? "sent" : "read from the controller",
-             o.user_frame, o.tool_frame, o.accel_percent, robot->config().feedback_period.count());
-
-  auto context = std::make_shared<nodes::SkillContext>();
-  context->robot = robot.get();
-  context->models_dir = find_data_file("models");
-  context->workspace.radius_min_m = config.limits.radius_min_m;
-  context->workspace.radius_max_m = config.limits.radius_max_m;
   Mg400Recorder recorder;
-  context->events = &recorder;
-
-  auto clock = std::make_shared<bt::ManualClock>(robot->now_s());
-  bt::Factory factory;
-  factory.set_clock(clock);
-  nodes::register_skills(factory, context);
-  bt::Tree tree = load_run_tree(factory, req.tree_file);
+  nodes::SkillWorkspace workspace;
+  workspace.radius_min_m = config.limits.radius_min_m;
+  workspace.radius_max_m = config.limits.radius_max_m;
+  TrialSession session(*robot, workspace, &recorder, find_data_file("models"));
+  session.set_tree(load_run_tree(session.factory(), req.tree_file));
+  bt::Tree& tree = session.tree();
   write_blackboard(tree, req.sets, "--set");
 
   // The tree and its entries are valid: only now is the database opened and the run row written.
-  std::optional<RunLog> log;
-  if (!dbo.no_db) {
-    db::RunInfo run;
-    run.command = req.command_line;
-    run.tree_file = req.tree_file;
-    run.tree_xml = read_text(req.tree_file);
-    run.backend = "mg400";
-    log.emplace(dbo.db_file, run);
-  }
+  const std::unique_ptr<RunLog> log = open_run_log(dbo, run_info(req, "mg400"));
   db::TrialLogger* logger = log ? &log->logger() : nullptr;
   recorder.set_logger(logger);
-  std::optional<geometry::Pose2> target;
-  if (tree.root_blackboard()->get_entry("target")) {
-    try {
-      target = tree.root_blackboard()->get<geometry::Pose2>("target");
-    } catch (const std::exception&) {
-    }
-  }
-
-  std::shared_ptr<db::BtTransitionLogger> observer;
+  const std::optional<geometry::Pose2> target = object_target(*tree.root_blackboard(), "");
+  observe_run(tree, logger, req);
   if (logger) {
-    observer = std::make_shared<db::BtTransitionLogger>(*logger);
-    tree.add_observer(observer);
     db::TrialInfo info;
     info.method = dbo.method;
     info.object = "real";
@@ -293,55 +382,9 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
     if (target) info.target = pose_mm(*target);
     logger->begin_trial(info);
   }
-  if (req.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(req.json ? stderr : stdout));
-
-  ExecutorOptions options;
-  options.tick_period_s = req.tick_period_s;
-  options.max_ticks = req.max_ticks > 0 ? req.max_ticks : static_cast<std::int64_t>(600.0 / req.tick_period_s);
-  Executor executor(tree, clock, options);
-  auto next_tick = std::chrono::steady_clock::now();
-  executor.set_between_ticks([&](double period_s) {
-    // Wall-clock pacing; the fault check runs every 2 ms while waiting, so a fault halts the
-    // tree (and its skills stop the arm) within one tick period at most.
-    next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s));
-    do {
-      if (std::string f = robot->fault(); !f.empty()) throw RobotFault{std::move(f)};
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    } while (std::chrono::steady_clock::now() < next_tick);
-  });
-  const RunMonitor monitor(req.monitor, tree, factory, executor);  // --groot
-  ExecutionResult result;
-  std::string reason;
-  bool faulted = false;
-  try {
-    result = executor.run();
-  } catch (const RobotFault& f) {
-    faulted = true;
-    reason = "fault: " + f.reason;
-    result = executor.progress();  // the ticks reached, for the fault's row and --json
-    result.status = bt::NodeStatus::kFailure;
-  } catch (const std::exception& e) {
-    reason = fmt::format("{}: error while ticking: {}", req.tree_file, e.what());
-    result = executor.progress();
-    result.status = bt::NodeStatus::kFailure;
-  }
-  if (!robot->fault().empty()) {
-    faulted = true;
-    // The complete report: an alarm's ids arrive one GetErrorID() reply after the fault.
-    reason = "fault: " + robot->fault_report(std::chrono::milliseconds(1500));
-    if (o.recover && robot->fault_is_alarm()) {
-      try {
-        reason += "; " + robot->recover();
-      } catch (const std::exception& e) {
-        reason += fmt::format("; --recover: {}", e.what());
-      }
-    }
-  }
-  if (reason.empty() && result.status != bt::NodeStatus::kSuccess) {
-    reason = result.hit_tick_limit ? fmt::format("still RUNNING after {} ticks", result.ticks) : context->last_failure;
-    if (reason.empty()) reason = "the tree returned FAILURE";
-  }
-  const bool success = result.status == bt::NodeStatus::kSuccess && reason.empty();
+  const SessionResult run = session.run(run_executor_options(req), paced_fault_watch(*robot), req.tree_file,
+                                        &req.monitor);  // --groot
+  const Mg400Outcome outcome = mg400_outcome(run, *robot, o, session.context().last_failure);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const geometry::Pose4 ee = robot->end_effector_pose();
   std::optional<geometry::Pose2> final_pose;
@@ -352,53 +395,15 @@ int run_mg400(const RunRequest& req, const Mg400RunOptions& o, const SimRunOptio
   }
   robot->shutdown();
 
-  db::TrialResult r;
-  if (final_pose) {
-    r.final_pose = pose_mm(*final_pose);
-    if (target) {
-      r.error_x_mm = m_to_mm(final_pose->x_m - target->x_m);
-      r.error_y_mm = m_to_mm(final_pose->y_m - target->y_m);
-      if (o.symmetry_deg > 0) {
-        if (auto e = geometry::symmetric_angle_error(final_pose->theta_rad, target->theta_rad,
-                                                     deg_to_rad(o.symmetry_deg))) {
-          r.error_theta_deg = rad_to_deg(*e);
-        }
-      }
-    }
-  }
-  r.status = success ? db::TrialStatus::kSuccess : (faulted ? db::TrialStatus::kFault : db::TrialStatus::kFailure);
-  r.reason = reason;
-  r.sim_time_s = clock->now_s();
+  db::TrialResult r = mg400_result(outcome, final_pose, target, o.symmetry_deg);
+  r.sim_time_s = session.clock()->now_s();
   r.wall_time_s = wall_s;
-  r.ticks = result.ticks;
+  r.ticks = run.execution.ticks;
   r.pushes = recorder.pushes();
-  if (log) log->finish(r, success);
-
-  if (req.json) {
-    nlohmann::ordered_json out;
-    out["status"] = success ? "SUCCESS" : "FAILURE";
-    out["trial_status"] = db::to_string(r.status);
-    out["ticks"] = result.ticks;
-    out["wall_time_s"] = wall_s;
-    out["end_effector_mm_deg"] = {m_to_mm(ee.x_m), m_to_mm(ee.y_m), m_to_mm(ee.z_m), rad_to_deg(ee.r_rad)};
-    out["final_pose"] = final_pose ? nlohmann::ordered_json({m_to_mm(final_pose->x_m), m_to_mm(final_pose->y_m),
-                                                             rad_to_deg(final_pose->theta_rad)})
-                                   : nlohmann::ordered_json(nullptr);
-    out["reason"] = success ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(reason);
-    fmt::print("{}\n", out.dump());
-  } else {
-    fmt::print("{} after {} ticks ({:.2f} s wall){}\n", success ? "SUCCESS" : "FAILURE", result.ticks, wall_s,
-               faulted ? ": FAULT" : "");
-    if (!success) fmt::print("reason: {}\n", reason);
-    fmt::print("  end effector at ({:.1f}, {:.1f}, {:.1f}) mm, r {:.1f} deg\n", m_to_mm(ee.x_m), m_to_mm(ee.y_m),
-               m_to_mm(ee.z_m), rad_to_deg(ee.r_rad));
-    if (final_pose) {
-      fmt::print("  object (marker {}) at ({:.1f}, {:.1f}) mm {:.1f} deg\n", o.marker_id, m_to_mm(final_pose->x_m),
-                 m_to_mm(final_pose->y_m), rad_to_deg(final_pose->theta_rad));
-    }
-    if (logger) fmt::print("logged to {} (run {})\n", dbo.db_file, logger->run_id());
-  }
-  return success ? kExitSuccess : kExitTaskFailed;
+  if (log) log->finish(r, outcome.status == db::TrialStatus::kSuccess);
+  print_mg400_report(req, o, r, ee, final_pose);
+  if (logger && !req.json) fmt::print("logged to {} (run {})\n", dbo.db_file, logger->run_id());
+  return outcome.status == db::TrialStatus::kSuccess ? kExitSuccess : kExitTaskFailed;
 }
 
 }  // namespace c2f::app

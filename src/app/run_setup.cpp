@@ -5,7 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "bt/console_logger.hpp"
 #include "bt/load_error.hpp"
+#include "db/bt_observer.hpp"
 #include "geometry/units.hpp"
 
 namespace c2f::app {
@@ -36,6 +38,32 @@ void RunLog::finish(const db::TrialResult& result, bool success) {
   } catch (const std::exception& e) {
     fmt::print(stderr, "warning: --db {}: {}\n", db_file_, e.what());
   }
+}
+
+db::RunInfo run_info(const RunRequest& request, const std::string& backend) {
+  db::RunInfo run;
+  run.command = request.command_line;
+  run.tree_file = request.tree_file;
+  run.tree_xml = read_text(request.tree_file);
+  run.backend = backend;
+  return run;
+}
+
+std::unique_ptr<RunLog> open_run_log(const SimRunOptions& db, const db::RunInfo& run) {
+  return db.no_db ? nullptr : std::make_unique<RunLog>(db.db_file, run);
+}
+
+void observe_run(bt::Tree& tree, db::TrialLogger* logger, const RunRequest& request) {
+  if (logger != nullptr) tree.add_observer(std::make_shared<db::BtTransitionLogger>(*logger));
+  if (request.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(request.json ? stderr : stdout));
+}
+
+ExecutorOptions run_executor_options(const RunRequest& request) {
+  ExecutorOptions options;
+  options.tick_period_s = request.tick_period_s;
+  options.max_ticks =
+      request.max_ticks > 0 ? request.max_ticks : static_cast<std::int64_t>(600.0 / request.tick_period_s);
+  return options;
 }
 
 bt::Tree load_run_tree(bt::Factory& factory, const std::string& tree_file) {

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/executor.hpp"
 #include "app/sim_backend.hpp"
 #include "bt/factory.hpp"
 #include "db/database.hpp"
@@ -40,6 +41,20 @@ class RunLog {
   db::Database database_;
   std::unique_ptr<db::TrialLogger> logger_;
 };
+
+/// The run row of `request` on `backend` ("sim", "mg400"): command, tree file and its text.
+db::RunInfo run_info(const RunRequest& request, const std::string& backend);
+
+/// The run's database per --db / --no-db (`db`), with the run row `run`; null with --no-db.
+/// Open it only once every input is valid, so a refused command writes nothing.
+std::unique_ptr<RunLog> open_run_log(const SimRunOptions& db, const db::RunInfo& run);
+
+/// Adds the run's observers to `tree`: its transitions to `logger` (when not null), and the
+/// console log with --verbose (to stderr when stdout carries --json).
+void observe_run(bt::Tree& tree, db::TrialLogger* logger, const RunRequest& request);
+
+/// The tick loop of `request`: its period, and its --max-ticks or else 10 simulated minutes.
+ExecutorOptions run_executor_options(const RunRequest& request);
 
 /// The tree in `tree_file`, built by `factory`; a load error becomes SimBadInput.
 bt::Tree load_run_tree(bt::Factory& factory, const std::string& tree_file);

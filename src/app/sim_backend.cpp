@@ -6,31 +6,25 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <thread>
 
+#include "app/blackboard_target.hpp"
 #include "app/commands.hpp"
-#include "app/executor.hpp"
 #include "app/run_setup.hpp"
 #include "app/running_node.hpp"
-#include "app/skill_event_rows.hpp"
-#include "app/trial_caption.hpp"
+#include "app/sim_picture.hpp"
+#include "app/sim_recorder.hpp"
+#include "app/sim_report.hpp"
+#include "app/sim_session.hpp"
 #include "app/task_validation.hpp"
+#include "app/trial_caption.hpp"
 #include "app/trial_metrics.hpp"
 #include "app/trial_reason.hpp"
-#include "bt/console_logger.hpp"
-#include "bt/factory.hpp"
-#include "bt/load_error.hpp"
-#include "db/bt_observer.hpp"
-#include "db/database.hpp"
+#include "app/trial_session.hpp"
 #include "db/plot_trial.hpp"
-#include "db/trial_logger.hpp"
 #include "geometry/units.hpp"
-#include "nodes/pose_ports.hpp"
-#include "nodes/register_skills.hpp"
 #include "sim/input_error.hpp"
 #include "sim/overview_renderer.hpp"
 #include "sim/sim_robot.hpp"
@@ -48,153 +42,82 @@ namespace {
 using geometry::m_to_mm;
 using geometry::rad_to_deg;
 
-
-/// The skills' events, with the ground truth the harness adds: kept for the picture and the
-/// database.
-class Recorder final : public nodes::SkillEventSink {
- public:
-  explicit Recorder(sim::SimRobot& robot) : robot_(robot) {}
-  /// Where the rows go from now on (nullptr: nowhere).
-  void set_logger(db::TrialLogger* logger) { logger_ = logger; }
-
-  struct Point {
-    std::size_t object;
-    Eigen::Vector2d p;
-    int stage;
-  };
-
-  void on_skill_event(const nodes::SkillEventRecord& e) override {
-    std::optional<db::SkillEvent> row = rows_.row(e);
-    if (logger_ != nullptr && row) logger_->log_skill_event(*row);
-  }
-
-  void on_localisation(const nodes::LocalisationRecord& l) override {
-    if (logger_ == nullptr) return;
-    db::Localisation row = localisation_row(l);
-    const std::size_t i = nearest_object(l.estimate.position());
-    const geometry::Pose2 truth = robot_.world().object_pose(i);
-    const auto period = metric_symmetry(robot_.world().object_spec(i));
-    if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
-    row.truth = pose_mm(truth);
-    if (auto e = geometry::symmetric_angle_error(l.estimate.theta_rad, truth.theta_rad, period)) {
-      row.error_theta_deg = rad_to_deg(*e);
+/// The scene of --scene with --object, --initial and --realism applied, checked against the tree
+/// and --set as `c2f validate TREE --scene SCENE` does, before anything is logged or moves.
+sim::Scene load_run_scene(const RunRequest& req, const SimRunOptions& o) {
+  if (o.scene_file.empty()) throw SimBadInput{"--backend sim needs --scene SCENE.xml"};
+  sim::Scene scene;
+  try {
+    scene = sim::load_scene(o.scene_file);
+    if (!o.object.empty()) {
+      if (scene.objects.empty()) throw SimBadInput{fmt::format("{}: --object: the scene has no object", o.scene_file)};
+      sim::set_object_type(scene, 0, o.object);
     }
-    logger_->log_localisation(row);
+    if (!o.initial.empty()) sim::set_object_at_initial_pose(scene, 0, o.initial);
+    if (!o.realism.empty()) sim::set_realism_profile(scene, o.realism);
+  } catch (const sim::InputError& e) {
+    throw SimBadInput{e.what()};
   }
-
-  void on_push_sample(const nodes::PushSampleRecord& s) override {
-    ++pushes_;
-    const std::size_t i = nearest_object(s.object_estimate.position());
-    const geometry::Pose2 truth = robot_.world().object_pose(i);
-    trail_.push_back({i, truth.position(), s.stage});
-    note_movement(s.node_path);
-    if (logger_ != nullptr) {
-      db::Sample row = sample_row(s, pose_mm(truth));
-      if (robot_.world().object_count() > 1) row.object_index = static_cast<int>(i);
-      logger_->log_sample(row);
-    }
+  if (const auto problems = task_problem_lines(req.tree_file, &scene, req.sets); !problems.empty()) {
+    throw SimBadInput{fmt::format("{}", fmt::join(problems, "\n"))};
   }
-
-  const std::vector<Point>& trail() const { return trail_; }
-  /// The subtree (the pushing node's path without its last element) whose pushes moved object
-  /// `i` farthest (ground truth); nullopt when no push moved it.
-  std::optional<std::string> moved_by(std::size_t i) const {
-    if (i >= travel_.size() || travel_[i].empty()) return std::nullopt;
-    const auto best = std::max_element(travel_[i].begin(), travel_[i].end(),
-                                       [](const auto& a, const auto& b) { return a.second < b.second; });
-    return best->first;
-  }
-  std::int64_t pushes() const { return pushes_; }
-
- private:
-  std::size_t nearest_object(const Eigen::Vector2d& p) const {
-    std::size_t best = 0;
-    double best_d = 1e9;
-    for (std::size_t i = 0; i < robot_.world().object_count(); ++i) {
-      const double d = (robot_.world().object_pose(i).position() - p).norm();
-      if (d < best_d) best_d = d, best = i;
-    }
-    return best;
-  }
-
-  /// Adds each object's ground-truth travel since the last push sample to the pushing subtree.
-  void note_movement(const std::string& node_path) {
-    const std::size_t n = robot_.world().object_count();
-    last_pose_.resize(n, std::nullopt);
-    travel_.resize(n);
-    const auto cut = node_path.rfind('/');
-    const std::string subtree = cut == std::string::npos ? node_path : node_path.substr(0, cut);
-    for (std::size_t j = 0; j < n; ++j) {
-      const Eigen::Vector2d p = robot_.world().object_pose(j).position();
-      if (last_pose_[j] && (p - *last_pose_[j]).norm() > 1e-4) travel_[j][subtree] += (p - *last_pose_[j]).norm();
-      last_pose_[j] = p;
-    }
-  }
-
-  sim::SimRobot& robot_;
-  db::TrialLogger* logger_ = nullptr;
-  std::vector<std::optional<Eigen::Vector2d>> last_pose_;
-  std::vector<std::map<std::string, double>> travel_;
-  SkillEventRows rows_;
-  std::vector<Point> trail_;
-  std::int64_t pushes_ = 0;
-};
-
-/// Each object's target: the root blackboard's "<name>_target", else "target" for a scene with
-/// one object.
-std::optional<geometry::Pose2> object_target(const bt::Blackboard& bb, const std::string& name, std::size_t count) {
-  for (const std::string& key : {name + "_target", count == 1 ? std::string("target") : std::string()}) {
-    if (key.empty() || !bb.get_entry(key)) continue;
-    try {
-      if (auto p = bb.get<geometry::Pose2>(key)) return p;
-    } catch (const std::exception&) {
-    }
-  }
-  return std::nullopt;
+  return scene;
 }
 
-/// The overview with each object's path coloured by stage (the stage colours of `c2f db plot`)
-/// and each object's target. Every stage has a legend entry, so a video's frames keep one size.
-cv::Mat render_picture(const sim::SimRobot& robot, const std::vector<Recorder::Point>& trail,
-                       const std::vector<std::optional<geometry::Pose2>>& targets,
-                       const sim::OverviewCaption& caption) {
-  // BGR: grey, red, blue, green.
-  const cv::Scalar stage_colour[4] = {{150, 150, 150}, {0, 0, 230}, {230, 60, 0}, {0, 170, 0}};
-  const char* const stage_label[4] = {"object path, other", "object path, stage 1", "object path, stage 2",
-                                      "object path, stage 3"};
-  std::vector<sim::Overlay> overlays;
-  for (int stage = 1; stage <= 3; ++stage) overlays.push_back({{}, stage_colour[stage], 2, true, stage_label[stage]});
-  std::map<std::size_t, Eigen::Vector2d> last;
-  for (const Recorder::Point& p : trail) {
-    auto it = last.find(p.object);
-    if (it == last.end()) {
-      last[p.object] = p.p;
-      continue;
-    }
-    if ((p.p - it->second).norm() < 0.004) continue;
-    const int stage = std::clamp(p.stage, 0, 3);
-    overlays.push_back({{it->second, p.p}, stage_colour[stage], 2, true, stage_label[stage]});
-    it->second = p.p;
+/// Each object's target on the root blackboard (app/blackboard_target.hpp).
+std::vector<std::optional<geometry::Pose2>> object_targets(const bt::Blackboard& bb, const sim::SimRobot& robot) {
+  std::vector<std::optional<geometry::Pose2>> targets;
+  const std::size_t n = robot.world().object_count();
+  for (std::size_t i = 0; i < n; ++i) targets.push_back(object_target(bb, robot.world().object_name(i), n));
+  return targets;
+}
+
+/// The trial row before it runs: the first object's type, outline, initial pose and target.
+db::TrialInfo sim_trial_info(const SimRunOptions& o, const sim::SimRobot& robot,
+                             const std::optional<geometry::Pose2>& target) {
+  db::TrialInfo info;
+  info.trial_index = 0;
+  info.method = o.method;
+  info.object = robot.world().object_count() == 1 ? robot.world().object_spec(0).name : "task";
+  info.seed = static_cast<std::int64_t>(o.seed);
+  if (robot.world().object_count() >= 1) {
+    info.outline_mm = outline_mm(robot.world().object_spec(0));
+    info.initial = pose_mm(robot.world().object_pose(0));
+    if (target) info.target = pose_mm(*target);
   }
-  std::vector<sim::PoseMarker> markers;
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    if (!targets[i]) continue;
-    markers.push_back(
-        {robot.world().object_spec(i), *targets[i], sim::kTargetColour, robot.world().object_name(i) + " target"});
+  return info;
+}
+
+/// The run row of a simulated run: the tree's, plus the scene, the seed and the realism profile.
+db::RunInfo sim_run_info(const RunRequest& req, const SimRunOptions& o, const std::string& realism) {
+  db::RunInfo run = run_info(req, "sim");
+  run.scene_file = o.scene_file;
+  run.scene_xml = read_text(o.scene_file);
+  run.seed = static_cast<std::int64_t>(o.seed);
+  run.realism = realism;
+  return run;
+}
+
+/// --video: the recorder, opened at the picture's size; null without --video.
+std::unique_ptr<sim::VideoRecorder> open_video(const std::string& file, const cv::Size& size) {
+  if (file.empty()) return nullptr;
+  try {
+    auto video = std::make_unique<sim::VideoRecorder>(file, 25.0);
+    video->open(size);
+    return video;
+  } catch (const std::exception& e) {
+    throw SimBadInput{e.what()};
   }
-  sim::OverviewCaption titled = caption;  // every picture names the realism profile in force
-  titled.title += (titled.title.empty() ? "realism " : ", realism ") + sim::realism_label(robot.realism());
-  return sim::render_overview(robot.world().snapshot(), overlays, markers, titled);
 }
 
 /// Object `i`'s row of trial_objects: its initial pose (the world's start), target, errors.
 db::ObjectResult object_result(const sim::SimRobot& robot, std::size_t i, const geometry::Pose2& initial,
-                               const ObjectMetrics& m, const Recorder& recorder) {
+                               const ObjectMetrics& m, const SimRecorder& recorder) {
   db::ObjectResult o;
   o.index = static_cast<int>(i);
   o.name = m.name;
   o.type = robot.world().object_spec(i).name;
-  for (const auto& v : robot.world().object_spec(i).footprint_m) o.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
+  o.outline_mm = outline_mm(robot.world().object_spec(i));
   o.initial = pose_mm(initial);
   if (m.target) o.target = pose_mm(*m.target);
   o.final_pose = pose_mm(m.final_pose);
@@ -206,8 +129,24 @@ db::ObjectResult object_result(const sim::SimRobot& robot, std::size_t i, const 
   return o;
 }
 
-nlohmann::ordered_json opt_json(const std::optional<double>& v, double scale) {
-  return v ? nlohmann::ordered_json(*v * scale) : nlohmann::ordered_json(nullptr);
+/// The trial row after it ran; with several objects, one trial_objects row each.
+void log_sim_result(RunLog& log, const SimTrialReport& report, const sim::SimRobot& robot,
+                    const std::vector<geometry::Pose2>& initial_poses, const SimRecorder& recorder) {
+  db::TrialResult r;
+  r.final_pose = pose_mm(geometry::Pose2{});
+  if (!report.metrics.empty()) set_pose_errors(r, report.metrics[0]);
+  r.status = report.status;
+  r.reason = report.reason;
+  r.sim_time_s = report.sim_time_s;
+  r.wall_time_s = report.wall_time_s;
+  r.ticks = report.ticks;
+  r.pushes = recorder.pushes();
+  if (report.metrics.size() > 1) {
+    for (std::size_t i = 0; i < report.metrics.size(); ++i) {
+      log.logger().log_object_result(object_result(robot, i, initial_poses[i], report.metrics[i], recorder));
+    }
+  }
+  log.finish(r, report.status == db::TrialStatus::kSuccess);
 }
 
 }  // namespace
@@ -250,230 +189,82 @@ std::string find_data_file(const std::string& relative) {
 
 int run_sim(const RunRequest& req, const SimRunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (o.scene_file.empty()) throw SimBadInput{"--backend sim needs --scene SCENE.xml"};
-  sim::Scene scene;
-  try {
-    scene = sim::load_scene(o.scene_file);
-    if (!o.object.empty()) {
-      if (scene.objects.empty()) throw SimBadInput{fmt::format("{}: --object: the scene has no object", o.scene_file)};
-      sim::set_object_type(scene, 0, o.object);
-    }
-    if (!o.initial.empty()) sim::set_object_at_initial_pose(scene, 0, o.initial);
-    if (!o.realism.empty()) sim::set_realism_profile(scene, o.realism);
-  } catch (const sim::InputError& e) {
-    throw SimBadInput{e.what()};
-  }
-  // The same checks as `c2f validate TREE --scene SCENE`, before anything is logged or moves.
-  if (const auto problems = task_problem_lines(req.tree_file, &scene, req.sets); !problems.empty()) {
-    throw SimBadInput{fmt::format("{}", fmt::join(problems, "\n"))};
-  }
+  const sim::Scene scene = load_run_scene(req, o);
   const std::string realism = sim::realism_label(scene.realism);
-  auto robot = std::make_unique<sim::SimRobot>(scene, o.seed);
+  sim::SimRobot robot(scene, o.seed);
   std::vector<geometry::Pose2> initial_poses;
-  for (std::size_t i = 0; i < robot->world().object_count(); ++i) initial_poses.push_back(robot->world().object_pose(i));
-
-  auto context = std::make_shared<nodes::SkillContext>();
-  context->robot = robot.get();
-  context->models_dir = find_data_file("models");
-  context->workspace.x_min_m = scene.table.x_min_m;
-  context->workspace.x_max_m = scene.table.x_max_m;
-  context->workspace.y_min_m = scene.table.y_min_m;
-  context->workspace.y_max_m = scene.table.y_max_m;
-  context->workspace.radius_min_m = robot->arm().workspace().radius_min_m;
-  context->workspace.radius_max_m = robot->arm().workspace().radius_max_m;
-  Recorder recorder(*robot);
-  context->events = &recorder;
-
-  auto clock = std::make_shared<bt::ManualClock>(robot->now_s());
-  bt::Factory factory;
-  factory.set_clock(clock);
-  nodes::register_skills(factory, context);
-  bt::Tree tree = load_run_tree(factory, req.tree_file);
+  for (std::size_t i = 0; i < robot.world().object_count(); ++i) initial_poses.push_back(robot.world().object_pose(i));
+  SimRecorder recorder(robot);
+  TrialSession session(robot, sim_workspace(scene, robot), &recorder, find_data_file("models"));
+  session.set_tree(load_run_tree(session.factory(), req.tree_file));
+  bt::Tree& tree = session.tree();
   // Each <Target name> is a root entry of that name (written once, in the scene); <Blackboard>
   // entries may override them.
   write_blackboard(tree, initial_blackboard(&scene, {}), o.scene_file + ": <Target>/<Blackboard>");
   write_blackboard(tree, req.sets, "--set");
-
-  const std::size_t object_count = robot->world().object_count();
-  std::vector<std::optional<geometry::Pose2>> targets;
-  for (std::size_t i = 0; i < object_count; ++i) {
-    targets.push_back(object_target(*tree.root_blackboard(), robot->world().object_name(i), object_count));
-  }
+  const std::vector<std::optional<geometry::Pose2>> targets = object_targets(*tree.root_blackboard(), robot);
   TrialLabel label{std::nullopt, 0, req.tree_file, o.scene_file, o.seed};
-  std::unique_ptr<sim::VideoRecorder> video;
-  if (!o.video_file.empty()) {
-    try {
-      video = std::make_unique<sim::VideoRecorder>(o.video_file, 25.0);
-      video->open(render_picture(*robot, recorder.trail(), targets, {}).size());
-    } catch (const std::exception& e) {
-      throw SimBadInput{e.what()};
-    }
-  }
+  std::unique_ptr<sim::VideoRecorder> video =
+      open_video(o.video_file, render_picture(robot, recorder.trail(), targets, {}).size());
 
   // Every input is valid: only now is the database opened and the run row written.
-  std::optional<RunLog> log;
-  if (!o.no_db) {
-    db::RunInfo run;
-    run.command = req.command_line;
-    run.tree_file = req.tree_file;
-    run.tree_xml = read_text(req.tree_file);
-    run.scene_file = o.scene_file;
-    run.scene_xml = read_text(o.scene_file);
-    run.backend = "sim";
-    run.seed = static_cast<std::int64_t>(o.seed);
-    run.realism = realism;
-    log.emplace(o.db_file, run);
-  }
+  const std::unique_ptr<RunLog> log = open_run_log(o, sim_run_info(req, o, realism));
   db::TrialLogger* logger = log ? &log->logger() : nullptr;
   recorder.set_logger(logger);
-  if (logger) label.run_id = logger->run_id();
-
-  std::shared_ptr<db::BtTransitionLogger> observer;
+  observe_run(tree, logger, req);
   if (logger) {
-    observer = std::make_shared<db::BtTransitionLogger>(*logger);
-    tree.add_observer(observer);
-    db::TrialInfo info;
-    info.trial_index = 0;
-    info.method = o.method;
-    info.object = robot->world().object_count() == 1 ? robot->world().object_spec(0).name : "task";
-    info.seed = static_cast<std::int64_t>(o.seed);
-    if (robot->world().object_count() >= 1) {
-      for (const auto& v : robot->world().object_spec(0).footprint_m) info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
-      info.initial = pose_mm(robot->world().object_pose(0));
-      if (auto t = object_target(*tree.root_blackboard(), robot->world().object_name(0), robot->world().object_count())) {
-        info.target = pose_mm(*t);
-      }
-    }
-    logger->begin_trial(info);
+    label.run_id = logger->run_id();
+    logger->begin_trial(sim_trial_info(o, robot, targets.empty() ? std::nullopt : targets[0]));
   }
-  if (req.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(req.json ? stderr : stdout));
-
   auto running = std::make_shared<RunningNode>();
   if (video) {
     tree.add_observer(running);
-    video->write(render_picture(*robot, recorder.trail(), targets, frame_caption(label, robot->now_s(), "")));
+    video->write(render_picture(robot, recorder.trail(), targets, frame_caption(label, robot.now_s(), "")));
   }
-  ExecutorOptions options;
-  options.tick_period_s = req.tick_period_s;
-  options.max_ticks = req.max_ticks > 0 ? req.max_ticks : static_cast<std::int64_t>(600.0 / req.tick_period_s);
-  Executor executor(tree, clock, options);
   std::int64_t tick = 0;
   const int frame_every = std::max(1, static_cast<int>(std::lround(0.04 / req.tick_period_s)));
-  executor.set_between_ticks([&](double period_s) {
-    robot->advance(period_s);
+  const SessionResult run = session.run(run_executor_options(req), [&](double period_s) {
+    robot.advance(period_s);
     if (video && tick % frame_every == 0) {
-      video->write(render_picture(*robot, recorder.trail(), targets,
-                                  frame_caption(label, robot->now_s(), running->describe())));
+      video->write(render_picture(robot, recorder.trail(), targets,
+                                  frame_caption(label, robot.now_s(), running->describe())));
     }
     ++tick;
-  });
-  const RunMonitor monitor(req.monitor, tree, factory, executor);  // --realtime, --groot
-  ExecutionResult result;
-  std::string error;
-  try {
-    result = executor.run();
-  } catch (const std::exception& e) {
-    error = fmt::format("{}: error while ticking: {}", req.tree_file, e.what());
-    result = executor.progress();  // the ticks reached, for the fault's row and --json
-    result.status = bt::NodeStatus::kFailure;
-  }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const double sim_s = robot->now_s();
+  }, req.tree_file, &req.monitor);
 
-  const std::string reason = trial_reason(error, robot->fault(), result, context->last_failure);
+  SimTrialReport report;
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.sim_time_s = robot.now_s();
+  report.ticks = run.execution.ticks;
+  report.realism = realism;
+  report.reason = trial_reason(run.error, robot.fault(), run.execution, session.context().last_failure);
+  report.status = trial_status(run.execution, run.error, robot.fault());
+  report.metrics = final_metrics(robot, scene, *tree.root_blackboard());
+  for (std::size_t i = 0; i < report.metrics.size(); ++i) report.moved_by.push_back(recorder.moved_by(i));
 
-  const auto boxes = box_interiors(scene.walls);
-  std::vector<ObjectMetrics> metrics;
-  const std::size_t n = robot->world().object_count();
-  for (std::size_t i = 0; i < n; ++i) {
-    metrics.push_back(object_metrics(robot->world().object_name(i), robot->world().object_spec(i),
-                                     robot->world().object_pose(i),
-                                     object_target(*tree.root_blackboard(), robot->world().object_name(i), n), boxes));
-  }
-  const bool success = result.status == bt::NodeStatus::kSuccess && error.empty() && robot->fault().empty();
-
-  const std::string status = success ? "SUCCESS" : (robot->fault().empty() ? "FAILURE" : "FAULT");
   std::vector<std::optional<geometry::Pose2>> final_targets;
-  for (const ObjectMetrics& m : metrics) final_targets.push_back(m.target);
+  for (const ObjectMetrics& m : report.metrics) final_targets.push_back(m.target);
   const auto final_picture = [&] {
-    return render_picture(*robot, recorder.trail(), final_targets, final_caption(label, status, reason));
+    return render_picture(robot, recorder.trail(), final_targets,
+                          final_caption(label, status_word(report.status), report.reason));
   };
   if (video) {
     const cv::Mat last = final_picture();
     for (int i = 0; i < 25; ++i) video->write(last);  // the outcome held for a second
     video->close();
   }
-  if (!o.plot_file.empty()) {
-    if (!cv::imwrite(o.plot_file, final_picture())) {
-      throw SimBadInput{fmt::format("--plot {}: cannot write the image", o.plot_file)};
-    }
+  if (!o.plot_file.empty() && !cv::imwrite(o.plot_file, final_picture())) {
+    throw SimBadInput{fmt::format("--plot {}: cannot write the image", o.plot_file)};
   }
-  if (logger) {
-    db::TrialResult r;
-    r.final_pose = pose_mm(metrics.empty() ? geometry::Pose2{} : metrics[0].final_pose);
-    if (!metrics.empty()) {
-      if (metrics[0].err_x_m) r.error_x_mm = m_to_mm(*metrics[0].err_x_m);
-      if (metrics[0].err_y_m) r.error_y_mm = m_to_mm(*metrics[0].err_y_m);
-      if (metrics[0].err_theta_rad) r.error_theta_deg = rad_to_deg(*metrics[0].err_theta_rad);
-    }
-    r.status = success ? db::TrialStatus::kSuccess : (robot->fault().empty() ? db::TrialStatus::kFailure : db::TrialStatus::kFault);
-    r.reason = reason;
-    r.sim_time_s = sim_s;
-    r.wall_time_s = wall_s;
-    r.ticks = result.ticks;
-    r.pushes = recorder.pushes();
-    if (n > 1) {
-      for (std::size_t i = 0; i < n; ++i) logger->log_object_result(object_result(*robot, i, initial_poses[i], metrics[i], recorder));
-    }
-    log->finish(r, success);
-  }
-
+  if (log) log_sim_result(*log, report, robot, initial_poses, recorder);
   if (req.json) {
-    nlohmann::ordered_json out;
-    out["status"] = success ? "SUCCESS" : "FAILURE";
-    out["ticks"] = result.ticks;
-    out["sim_time_s"] = sim_s;
-    out["wall_time_s"] = wall_s;
-    out["realism"] = realism;
-    nlohmann::ordered_json objects = nlohmann::ordered_json::array();
-    for (const ObjectMetrics& m : metrics) {
-      nlohmann::ordered_json j;
-      j["name"] = m.name;
-      j["x_mm"] = m_to_mm(m.final_pose.x_m);
-      j["y_mm"] = m_to_mm(m.final_pose.y_m);
-      j["theta_deg"] = rad_to_deg(m.final_pose.theta_rad);
-      if (m.target) {
-        j["target"] = {{"x_mm", m_to_mm(m.target->x_m)}, {"y_mm", m_to_mm(m.target->y_m)}, {"theta_deg", rad_to_deg(m.target->theta_rad)}};
-      } else {
-        j["target"] = nullptr;
-      }
-      j["err_x_mm"] = opt_json(m.err_x_m, 1e3);
-      j["err_y_mm"] = opt_json(m.err_y_m, 1e3);
-      j["err_theta_deg"] = opt_json(m.err_theta_rad, 180.0 / geometry::kPi);
-      j["inside_box"] = m.inside_box ? nlohmann::ordered_json(*m.inside_box) : nlohmann::ordered_json(nullptr);
-      const auto moved_by = recorder.moved_by(static_cast<std::size_t>(&m - metrics.data()));
-      j["moved_by"] = moved_by ? nlohmann::ordered_json(*moved_by) : nlohmann::ordered_json(nullptr);
-      objects.push_back(j);
-    }
-    out["objects"] = objects;
-    out["reason"] = success ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(reason);
-    fmt::print("{}\n", out.dump());
+    print_sim_json(report);
   } else {
-    fmt::print("{} after {} ticks: {:.2f} s simulated in {:.2f} s wall ({:.0f}x real time), realism {}\n",
-               success ? "SUCCESS" : "FAILURE", result.ticks, sim_s, wall_s, wall_s > 0 ? sim_s / wall_s : 0.0, realism);
-    if (!success) fmt::print("reason: {}\n", reason);
-    for (const ObjectMetrics& m : metrics) {
-      fmt::print("  {:<10} at ({:7.1f}, {:7.1f}) mm {:6.1f} deg", m.name, m_to_mm(m.final_pose.x_m),
-                 m_to_mm(m.final_pose.y_m), rad_to_deg(m.final_pose.theta_rad));
-      if (m.err_x_m) fmt::print("  error x {:+.1f} mm y {:+.1f} mm", m_to_mm(*m.err_x_m), m_to_mm(*m.err_y_m));
-      if (m.err_theta_rad) fmt::print(" theta {:+.1f} deg", rad_to_deg(*m.err_theta_rad));
-      if (m.inside_box) fmt::print("  {}", *m.inside_box ? "inside the box" : "NOT inside the box");
-      fmt::print("\n");
-    }
+    print_sim_text(report);
     if (!o.plot_file.empty()) fmt::print("picture: {}\n", o.plot_file);
     if (logger) fmt::print("logged to {} (run {})\n", o.db_file, logger->run_id());
   }
-  return success ? 0 : 1;
+  return report.status == db::TrialStatus::kSuccess ? 0 : 1;
 }
 
 }  // namespace c2f::app

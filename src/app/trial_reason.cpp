@@ -17,4 +17,9 @@ std::string trial_reason(const std::string& error, const std::string& robot_faul
   return last_failure.empty() ? "the tree returned FAILURE" : last_failure;
 }
 
+db::TrialStatus trial_status(const ExecutionResult& result, const std::string& error, const std::string& robot_fault) {
+  if (!error.empty() || !robot_fault.empty()) return db::TrialStatus::kFault;
+  return result.status == bt::NodeStatus::kSuccess ? db::TrialStatus::kSuccess : db::TrialStatus::kFailure;
+}
+
 }  // namespace c2f::app

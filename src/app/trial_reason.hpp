@@ -1,8 +1,10 @@
 #pragma once
-// Why a trial did not succeed, in one sentence for --json, the run report and the database.
+// How a trial ended and why it did not succeed, in one sentence for --json, the run report and
+// the database: the same rules for every backend and the experiment harness.
 #include <string>
 
 #include "app/executor.hpp"
+#include "db/records.hpp"
 
 namespace c2f::app {
 
@@ -12,5 +14,10 @@ namespace c2f::app {
 /// failing skill's reason, or the tick limit. Empty for a success.
 std::string trial_reason(const std::string& error, const std::string& robot_fault, const ExecutionResult& result,
                          const std::string& last_failure);
+
+/// The trial's status: success when the root returned SUCCESS with no error while ticking and
+/// no robot fault; fault when ticking threw (`error` not empty) or the robot reported a fault;
+/// failure otherwise (the tree returned FAILURE or was still RUNNING at the tick limit).
+db::TrialStatus trial_status(const ExecutionResult& result, const std::string& error, const std::string& robot_fault);
 
 }  // namespace c2f::app

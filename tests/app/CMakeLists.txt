@@ -8,27 +8,14 @@ target_link_libraries(app_test PRIVATE nlohmann_json::nlohmann_json opencv_core 
 add_dependencies(app_test c2f)
 gtest_discover_tests(app_test)
 
-# The executor loop, linked directly from its source (the c2f target is an executable).
-add_executable(executor_test executor_test.cpp ${PROJECT_SOURCE_DIR}/src/app/executor.cpp)
-target_include_directories(executor_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(executor_test PRIVATE c2f_bt GTest::gtest_main)
-gtest_discover_tests(executor_test)
-
-# The backends' shared rows of the skills' reports, linked from source.
-add_executable(skill_event_rows_test skill_event_rows_test.cpp ${PROJECT_SOURCE_DIR}/src/app/skill_event_rows.cpp)
-target_include_directories(skill_event_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(skill_event_rows_test PRIVATE c2f_nodes GTest::gtest_main)
-gtest_discover_tests(skill_event_rows_test)
-
-# The trial's reason line, linked from source.
-add_executable(trial_reason_test trial_reason_test.cpp ${PROJECT_SOURCE_DIR}/src/app/trial_reason.cpp)
-target_include_directories(trial_reason_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(trial_reason_test PRIVATE c2f_bt fmt::fmt GTest::gtest_main)
-gtest_discover_tests(trial_reason_test)
-
-# The progress lines of long commands, and the pictures' captions and running node, from source.
-add_executable(app_unit_test progress_test.cpp trial_caption_test.cpp running_node_test.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/progress.cpp ${PROJECT_SOURCE_DIR}/src/app/trial_caption.cpp)
-target_include_directories(app_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(app_unit_test PRIVATE c2f_bt c2f_sim fmt::fmt GTest::gtest_main)
-gtest_discover_tests(app_unit_test)
+# The c2f_app library in-process: the trial session and its tick loop, the rows, reasons and
+# captions the backends share, `c2f db` (with `export --btlog`, which needs every node type) and
+# each backend's handling of an error while ticking (the MG400 against the fake controller).
+add_executable(app_unit_test
+  executor_test.cpp skill_event_rows_test.cpp trial_reason_test.cpp progress_test.cpp trial_caption_test.cpp
+  running_node_test.cpp trial_session_test.cpp blackboard_target_test.cpp tick_fault_test.cpp
+  db_cli_test.cpp db_merge_cli_test.cpp)
+target_compile_definitions(app_unit_test PRIVATE C2F_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(app_unit_test PRIVATE c2f_app c2f_db_example c2f_fake_mg400 fmt::fmt
+                                            nlohmann_json::nlohmann_json opencv_imgcodecs GTest::gtest_main)
+gtest_discover_tests(app_unit_test DISCOVERY_TIMEOUT 30)

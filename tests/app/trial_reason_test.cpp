@@ -33,3 +33,18 @@ TEST(TrialReason, ErrorThenSkillThenTickLimit) {
 
 }  // namespace
 }  // namespace c2f::app
+
+namespace c2f::app {
+namespace {
+
+TEST(TrialStatus, AnErrorOrARobotFaultIsAFault) {
+  EXPECT_EQ(trial_status(ended(bt::NodeStatus::kSuccess), "", ""), db::TrialStatus::kSuccess);
+  EXPECT_EQ(trial_status(ended(bt::NodeStatus::kFailure), "", ""), db::TrialStatus::kFailure);
+  EXPECT_EQ(trial_status(ended(bt::NodeStatus::kRunning, true), "", ""), db::TrialStatus::kFailure);
+  EXPECT_EQ(trial_status(ended(bt::NodeStatus::kFailure), "t.xml: error while ticking: x", ""),
+            db::TrialStatus::kFault);
+  EXPECT_EQ(trial_status(ended(bt::NodeStatus::kSuccess), "", "left the table"), db::TrialStatus::kFault);
+}
+
+}  // namespace
+}  // namespace c2f::app

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -155,6 +156,17 @@ void log_counted_trial(TrialLogger& logger, int trial_index, int transitions, in
   result.ticks = transitions;
   result.pushes = samples;
   logger.end_trial(result);
+}
+
+void write_example_shard(const std::string& path, int k, int n, const ShardOptions& o) {
+  auto database = Database::open(path, OpenMode::kReadWrite);
+  const std::int64_t run = write_example_run(database);
+  database.execute(fmt::format("DELETE FROM trials WHERE run_id = {} AND trial_index % {} != {}", run, n, k - 1));
+  Statement update = database.prepare(
+      "UPDATE runs SET shard_index = ?1, shard_count = ?2, sweep_command = ?3, trees_hash = ?4, command = ?5, "
+      "status = ?6, version = COALESCE(?7, version) WHERE id = ?8");
+  update.bind(1, k).bind(2, n).bind(3, o.sweep).bind(4, o.trees).bind(5, fmt::format("{} --shard {}/{}", o.sweep, k, n));
+  update.bind(6, o.status).bind(7, o.version.empty() ? std::nullopt : std::optional(o.version)).bind(8, run).run();
 }
 
 }  // namespace c2f::db::testing

@@ -33,4 +33,19 @@ std::int64_t write_example_run(Database& database);
 /// ticks and pushes (so readers can check completeness).
 void log_counted_trial(TrialLogger& logger, int trial_index, int transitions, int samples);
 
+/// The sweep command of the example shards.
+inline constexpr const char* kExampleSweep = "c2f experiment fine --objects cuboid,hexagon --trials 3";
+
+/// What the example shard's run row says (write_example_shard).
+struct ShardOptions {
+  std::string sweep = kExampleSweep;
+  std::string trees = "0123456789abcdef";
+  std::string status = "finished";
+  std::string version;  ///< empty: as written
+};
+
+/// The example run (12 trials) cut down to shard k of n in a new database at `path`: trial i
+/// when i mod n == k - 1, its run row marked as `c2f experiment --shard k/n` writes it.
+void write_example_shard(const std::string& path, int k, int n, const ShardOptions& options = {});
+
 }  // namespace c2f::db::testing

@@ -10,7 +10,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "app/registry.hpp"
 #include "db/queries.hpp"
 #include "db/tables.hpp"
 #include "example_db.hpp"
@@ -21,26 +20,11 @@ namespace {
 using testing::read_bytes;
 using testing::ScratchDir;
 
-constexpr const char* kSweep = "c2f experiment fine --objects cuboid,hexagon --trials 3";
+constexpr const char* kSweep = testing::kExampleSweep;
+using testing::ShardOptions;
 
-struct ShardOptions {
-  std::string sweep = kSweep;
-  std::string trees = "0123456789abcdef";
-  std::string status = "finished";
-  std::string version;  ///< empty: as written
-};
-
-/// The example run (12 trials, db/example_db.hpp) cut down to shard k of n: trial i when
-/// i mod n == k - 1, its run row marked as `c2f experiment --shard k/n` writes it.
 void make_shard(const std::string& path, int k, int n, const ShardOptions& o = {}) {
-  auto database = Database::open(path, OpenMode::kReadWrite);
-  const std::int64_t run = testing::write_example_run(database);
-  database.execute(fmt::format("DELETE FROM trials WHERE run_id = {} AND trial_index % {} != {}", run, n, k - 1));
-  Statement update = database.prepare(
-      "UPDATE runs SET shard_index = ?1, shard_count = ?2, sweep_command = ?3, trees_hash = ?4, command = ?5, "
-      "status = ?6, version = COALESCE(?7, version) WHERE id = ?8");
-  update.bind(1, k).bind(2, n).bind(3, o.sweep).bind(4, o.trees).bind(5, fmt::format("{} --shard {}/{}", o.sweep, k, n));
-  update.bind(6, o.status).bind(7, o.version.empty() ? std::nullopt : std::optional(o.version)).bind(8, run).run();
+  testing::write_example_shard(path, k, n, o);
 }
 
 std::string table3_json(const std::string& path) {
@@ -220,46 +204,6 @@ TEST(DbMerge, RunsThatAreNotShardsAreCopiedWhole) {
   for (const char* table : {"runs", "trials", "transitions", "samples", "localisations", "skill_events"}) {
     EXPECT_EQ(count(dir.file("out.db"), table), count(dir.file("plain.db"), table)) << table;
   }
-}
-
-/// `c2f db merge` in-process, as main.cpp runs it: the exit code and stdout.
-std::pair<int, std::string> run_merge(std::vector<std::string> args) {
-  CLI::App app{"c2f"};
-  app.require_subcommand(1);
-  app::CommandContext context;
-  app::add_db_command(app, context);
-  args.insert(args.begin(), {"c2f", "db", "merge"});
-  std::vector<char*> argv;
-  for (auto& arg : args) argv.push_back(arg.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  int code = 0;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-    code = context.exit_code;
-  } catch (const CLI::ParseError& e) {
-    code = app.exit(e) == 0 ? 0 : app::kExitBadInput;
-  }
-  std::fflush(stdout);
-  std::string out = ::testing::internal::GetCapturedStdout();
-  (void)::testing::internal::GetCapturedStderr();
-  return {code, out};
-}
-
-TEST(DbMergeCli, ExitCodesAndJson) {
-  ScratchDir dir;
-  make_shard(dir.file("a.db"), 1, 2);
-  make_shard(dir.file("b.db"), 2, 2);
-  auto [code, out] = run_merge({dir.file("out.db"), dir.file("a.db"), dir.file("b.db"), "--json"});
-  ASSERT_EQ(code, 0) << out;
-  const nlohmann::json j = nlohmann::json::parse(out);
-  EXPECT_EQ(j["trials"], 12);
-  EXPECT_EQ(j["sweep"]["complete"], true);
-  EXPECT_EQ(j["sweep"]["shards"], nlohmann::json::array({1, 2}));
-  EXPECT_EQ(run_merge({dir.file("out.db"), dir.file("a.db")}).first, 2);
-  EXPECT_EQ(run_merge({dir.file("out2.db"), dir.file("missing.db")}).first, 2);
-  EXPECT_EQ(run_merge({dir.file("out2.db")}).first, 2);
-  EXPECT_FALSE(std::filesystem::exists(dir.file("out2.db")));
 }
 
 }  // namespace

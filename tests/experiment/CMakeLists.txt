@@ -1,11 +1,6 @@
-# The experiment harness (helper H): its pure parts linked from source, and the command end to end.
-set(experiment_src ${PROJECT_SOURCE_DIR}/src/app/experiment)
-add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp
-  ${experiment_src}/shard.cpp ${experiment_src}/slurm_sweep.cpp ${experiment_src}/trial_plan.cpp
-  ${experiment_src}/paper_reference.cpp ${experiment_src}/port_overrides.cpp
-  ${experiment_src}/parallel_runner.cpp ${experiment_src}/worker_process.cpp ${experiment_src}/outcome_wire.cpp)
-target_include_directories(experiment_plan_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(experiment_plan_test PRIVATE c2f_nodes c2f_sim c2f_db tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main)
+# The experiment harness: its parts in-process (c2f_app), and the command end to end.
+add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp)
+target_link_libraries(experiment_plan_test PRIVATE c2f_app tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main)
 gtest_discover_tests(experiment_plan_test)
 
 add_executable(experiment_cli_test cli_test.cpp)

@@ -3,29 +3,22 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <map>
 #include <memory>
 #include <stdexcept>
 
-#include "app/executor.hpp"
-#include "app/trial_metrics.hpp"
+#include "app/blackboard_target.hpp"
 #include "app/run_setup.hpp"
+#include "app/sim_session.hpp"
 #include "app/skill_event_rows.hpp"
+#include "app/trial_metrics.hpp"
 #include "app/trial_reason.hpp"
-#include "bt/factory.hpp"
+#include "app/trial_session.hpp"
 #include "bt/load_error.hpp"
 #include "db/bt_observer.hpp"
-#include "geometry/units.hpp"
-#include "nodes/pose_ports.hpp"
-#include "nodes/register_skills.hpp"
 #include "sim/sim_robot.hpp"
 
 namespace c2f::app::experiment {
 namespace {
-
-using geometry::m_to_mm;
-using geometry::rad_to_deg;
-
 
 /// Buffers the skills' events as database rows, with the ground truth of object 0 (the
 /// protocol's scenes have one object to push).
@@ -40,15 +33,7 @@ class OutcomeRecorder final : public nodes::SkillEventSink, public bt::Transitio
   }
 
   void on_localisation(const nodes::LocalisationRecord& l) override {
-    db::Localisation row = localisation_row(l);
-    const geometry::Pose2 truth = robot_.world().object_pose(0);
-    const auto period = metric_symmetry(robot_.world().object_spec(0));
-    if (period) row.estimate_theta_deg = rad_to_deg(l.estimate.theta_rad);
-    row.truth = pose_mm(truth);
-    if (auto e = geometry::symmetric_angle_error(l.estimate.theta_rad, truth.theta_rad, period)) {
-      row.error_theta_deg = rad_to_deg(*e);
-    }
-    outcome_.localisations.push_back(std::move(row));
+    outcome_.localisations.push_back(localisation_with_truth(l, robot_, 0));
   }
 
   void on_push_sample(const nodes::PushSampleRecord& s) override {
@@ -67,47 +52,34 @@ class OutcomeRecorder final : public nodes::SkillEventSink, public bt::Transitio
   SkillEventRows rows_;
 };
 
-std::shared_ptr<nodes::SkillContext> make_context(sim::SimRobot& robot, const sim::Scene& scene,
-                                                  const TrialSetup& setup) {
-  auto context = std::make_shared<nodes::SkillContext>();
-  context->robot = &robot;
-  context->models_dir = setup.models_dir;
-  context->workspace.x_min_m = scene.table.x_min_m;
-  context->workspace.x_max_m = scene.table.x_max_m;
-  context->workspace.y_min_m = scene.table.y_min_m;
-  context->workspace.y_max_m = scene.table.y_max_m;
-  context->workspace.radius_min_m = robot.arm().workspace().radius_min_m;
-  context->workspace.radius_max_m = robot.arm().workspace().radius_max_m;
-  return context;
-}
-
-/// Builds the tree and writes the blackboard; throws std::runtime_error for bad input.
-bt::Tree load_tree(bt::Factory& factory, const TrialSetup& setup) {
-  bt::Tree tree = [&] {
-    try {
-      return factory.create_tree_from_text(setup.tree_xml, setup.tree_source);
-    } catch (const bt::LoadError& e) {
-      throw std::runtime_error(e.what());
-    }
-  }();
-  for (const auto& [key, value] : setup.blackboard) {
-    try {
-      tree.root_blackboard()->set_from_string(key, value);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(fmt::format("blackboard {}={}: {}", key, value, e.what()));
+/// A trial's robot and session, the tree loaded and its blackboard written; throws
+/// std::runtime_error for bad input.
+struct SimTrial {
+  SimTrial(const sim::Scene& scene, std::uint64_t seed, const TrialSetup& setup, nodes::SkillEventSink* events)
+      : robot(scene, seed), session(robot, sim_workspace(scene, robot), events, setup.models_dir) {
+    session.set_tree([&] {
+      try {
+        return session.factory().create_tree_from_text(setup.tree_xml, setup.tree_source);
+      } catch (const bt::LoadError& e) {
+        throw std::runtime_error(e.what());
+      }
+    }());
+    for (const auto& [key, value] : setup.blackboard) {
+      try {
+        session.tree().root_blackboard()->set_from_string(key, value);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(fmt::format("blackboard {}={}: {}", key, value, e.what()));
+      }
     }
   }
-  return tree;
-}
-
-std::optional<geometry::Pose2> blackboard_target(const bt::Blackboard& bb) {
-  if (!bb.get_entry("target")) return std::nullopt;
-  try {
-    return bb.get<geometry::Pose2>("target");
-  } catch (const std::exception&) {
-    return std::nullopt;
+  /// The blackboard's "target" when the setup records errors against one.
+  std::optional<geometry::Pose2> target(const TrialSetup& setup) {
+    return setup.has_target ? object_target(*session.tree().root_blackboard(), "") : std::nullopt;
   }
-}
+
+  sim::SimRobot robot;
+  TrialSession session;
+};
 
 /// What the database knows of a trial before it runs: its identity, the object's outline and
 /// initial pose (ground truth, before any step), the target.
@@ -121,7 +93,7 @@ db::TrialInfo trial_info(const TrialSpec& spec, const sim::SimRobot& robot, cons
     info.orientation_index = spec.orientation_index;
   }
   info.seed = static_cast<std::int64_t>(spec.seed);
-  for (const auto& v : robot.world().object_spec(0).footprint_m) info.outline_mm.emplace_back(m_to_mm(v.x()), m_to_mm(v.y()));
+  info.outline_mm = outline_mm(robot.world().object_spec(0));
   info.initial = pose_mm(robot.world().object_pose(0));
   if (target) info.target = pose_mm(*target);
   return info;
@@ -132,26 +104,16 @@ db::TrialInfo trial_info(const TrialSpec& spec, const sim::SimRobot& robot, cons
 TrialOutcome lost_trial(const TrialSpec& spec, const sim::Scene& scene, const TrialSetup& setup,
                         const std::string& reason) {
   TrialOutcome out;
-  sim::SimRobot robot(scene, spec.seed);
-  auto context = make_context(robot, scene, setup);
-  bt::Factory factory;
-  factory.set_clock(std::make_shared<bt::ManualClock>(robot.now_s()));
-  nodes::register_skills(factory, context);
-  bt::Tree tree = load_tree(factory, setup);
-  out.info = trial_info(spec, robot, setup.has_target ? blackboard_target(*tree.root_blackboard()) : std::nullopt);
+  SimTrial trial(scene, spec.seed, setup, nullptr);
+  out.info = trial_info(spec, trial.robot, trial.target(setup));
   out.result.status = db::TrialStatus::kFault;
   out.result.reason = reason;
   return out;
 }
 
 void check_trial_setup(const sim::Scene& scene, const TrialSetup& setup) {
-  sim::SimRobot robot(scene, 1);
-  auto context = make_context(robot, scene, setup);
-  bt::Factory factory;
-  factory.set_clock(std::make_shared<bt::ManualClock>(robot.now_s()));
-  nodes::register_skills(factory, context);
-  bt::Tree tree = load_tree(factory, setup);
-  if (setup.has_target && !blackboard_target(*tree.root_blackboard())) {
+  SimTrial trial(scene, 1, setup, nullptr);
+  if (setup.has_target && !trial.target(setup)) {
     throw std::runtime_error(fmt::format("{}: no \"target\" pose \"x;y;theta\" on the blackboard (the scene's "
                                          "<Blackboard> or --set target=...)",
                                          setup.tree_source));
@@ -161,52 +123,32 @@ void check_trial_setup(const sim::Scene& scene, const TrialSetup& setup) {
 TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const TrialSetup& setup) {
   const auto wall_start = std::chrono::steady_clock::now();
   TrialOutcome out;
-  sim::SimRobot robot(scene, spec.seed);
-  auto context = make_context(robot, scene, setup);
-  OutcomeRecorder recorder(robot, out);
-  context->events = &recorder;
-
-  auto clock = std::make_shared<bt::ManualClock>(robot.now_s());
-  bt::Factory factory;
-  factory.set_clock(clock);
-  nodes::register_skills(factory, context);
-  bt::Tree tree = load_tree(factory, setup);
-  tree.add_observer(std::shared_ptr<bt::TransitionObserver>(&recorder, [](bt::TransitionObserver*) {}));
-
-  const sim::ObjectSpec& object = robot.world().object_spec(0);
-  const std::optional<geometry::Pose2> target =
-      setup.has_target ? blackboard_target(*tree.root_blackboard()) : std::nullopt;
+  std::optional<OutcomeRecorder> recorder;  // outlives the tree, which reports to it
+  SimTrial trial(scene, spec.seed, setup, nullptr);
+  sim::SimRobot& robot = trial.robot;
+  recorder.emplace(robot, out);
+  trial.session.context().events = &*recorder;
+  trial.session.tree().add_observer(
+      std::shared_ptr<bt::TransitionObserver>(&*recorder, [](bt::TransitionObserver*) {}));
+  const std::optional<geometry::Pose2> target = trial.target(setup);
   out.info = trial_info(spec, robot, target);
 
   ExecutorOptions options;
   options.tick_period_s = setup.tick_period_s;
   options.max_ticks = setup.max_ticks;
-  Executor executor(tree, clock, options);
-  executor.set_between_ticks([&robot](double period_s) { robot.advance(period_s); });
-  ExecutionResult result;
-  std::string error;
-  try {
-    result = executor.run();
-  } catch (const std::exception& e) {
-    error = fmt::format("error while ticking: {}", e.what());
-    result = executor.progress();  // the ticks reached, for the fault's row
-    result.status = bt::NodeStatus::kFailure;
-  }
-  recorder.close_open_skills();
+  const SessionResult run =
+      trial.session.run(options, [&robot](double period_s) { robot.advance(period_s); }, std::string());
+  recorder->close_open_skills();
 
   db::TrialResult& r = out.result;
-  const ObjectMetrics metrics =
-      object_metrics(robot.world().object_name(0), object, robot.world().object_pose(0), target, {});
-  r.final_pose = pose_mm(metrics.final_pose);
-  if (metrics.err_x_m) r.error_x_mm = m_to_mm(*metrics.err_x_m);
-  if (metrics.err_y_m) r.error_y_mm = m_to_mm(*metrics.err_y_m);
-  if (metrics.err_theta_rad) r.error_theta_deg = rad_to_deg(*metrics.err_theta_rad);
-  const bool faulted = !error.empty() || !robot.fault().empty();
-  const bool success = result.status == bt::NodeStatus::kSuccess && !faulted;
-  r.status = success ? db::TrialStatus::kSuccess : faulted ? db::TrialStatus::kFault : db::TrialStatus::kFailure;
-  if (!success) r.reason = trial_reason(error, robot.fault(), result, context->last_failure);
+  set_pose_errors(r, object_metrics(robot.world().object_name(0), robot.world().object_spec(0),
+                                    robot.world().object_pose(0), target, {}));
+  r.status = trial_status(run.execution, run.error, robot.fault());
+  if (r.status != db::TrialStatus::kSuccess) {
+    r.reason = trial_reason(run.error, robot.fault(), run.execution, trial.session.context().last_failure);
+  }
   r.sim_time_s = robot.now_s();
-  r.ticks = result.ticks;
+  r.ticks = run.execution.ticks;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }
