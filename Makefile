@@ -28,8 +28,10 @@ bench: build
 	@for b in build/bench/*_bench; do echo "== $$b"; $$b; done
 
 # The sanitizer pass covers the modules that parse untrusted input or own memory-heavy data
-# structures (engine, scripts, geometry, control, database). The simulator and perception suites
-# run in the Release pass only, to keep CI on a 2-core machine well under 30 minutes.
+# structures (engine, scripts, geometry, control, database). Each suite links only its module, so
+# this pass compiles only those libraries; the simulator, perception, skills and command-line
+# suites (the `c2f db` commands included: tests/app) run in the Release pass only, to keep CI on
+# a 2-core machine well under 30 minutes.
 ASAN_TESTS ?= tests/bt/bt_test tests/bt_script/bt_script_test tests/geometry/geometry_test \
 	tests/control/control_test tests/db/db_test
 
