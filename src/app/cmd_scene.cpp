@@ -85,7 +85,9 @@ std::optional<sim::StraightPush> parse_push(const SceneOptions& o) {
 std::optional<geometry::Pose4> parse_look(const SceneOptions& o) {
   if (o.look.empty()) return std::nullopt;
   const auto v = sim::parse_tuple(o.look);
-  if (!v || v->size() != 4) throw SceneBadInput{fmt::format("--look: expected \"x_mm;y_mm;z_mm;r_deg\", got '{}'", o.look)};
+  if (!v || v->size() != 4) {
+    throw SceneBadInput{fmt::format("--look: expected \"x_mm;y_mm;z_mm;r_deg\", got '{}'", o.look)};
+  }
   return geometry::Pose4{mm_to_m((*v)[0]), mm_to_m((*v)[1]), mm_to_m((*v)[2]), deg_to_rad((*v)[3])};
 }
 

@@ -165,7 +165,8 @@ void write_example_shard(const std::string& path, int k, int n, const ShardOptio
   Statement update = database.prepare(
       "UPDATE runs SET shard_index = ?1, shard_count = ?2, sweep_command = ?3, trees_hash = ?4, command = ?5, "
       "status = ?6, version = COALESCE(?7, version) WHERE id = ?8");
-  update.bind(1, k).bind(2, n).bind(3, o.sweep).bind(4, o.trees).bind(5, fmt::format("{} --shard {}/{}", o.sweep, k, n));
+  update.bind(1, k).bind(2, n).bind(3, o.sweep).bind(4, o.trees);
+  update.bind(5, fmt::format("{} --shard {}/{}", o.sweep, k, n));
   update.bind(6, o.status).bind(7, o.version.empty() ? std::nullopt : std::optional(o.version)).bind(8, run).run();
 }
 

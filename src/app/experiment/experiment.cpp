@@ -324,17 +324,19 @@ void print_results(const ExperimentOptions& o, db::Database& database, std::int6
     if (o.no_db) {
     fmt::print("{} trials in {:.1f} s wall (not logged: --no-db)\n", ran, wall_s);
   } else {
-    fmt::print("run {} in {}: {} trials run now, {}/{} logged, {:.1f} s wall{}\n", run_id, o.db_file, ran, counts.logged,
-               counts.planned, wall_s,
-               counts.complete ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table", label[0] == 'c' ? 2 : 3,
-                                      run_id, o.one_sided ? " --one-sided" : "")
-                        : "; unfinished: continue with --resume");
+    const std::string next = counts.complete ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table",
+                                                           label[0] == 'c' ? 2 : 3, run_id,
+                                                           o.one_sided ? " --one-sided" : "")
+                                             : "; unfinished: continue with --resume";
+    fmt::print("run {} in {}: {} trials run now, {}/{} logged, {:.1f} s wall{}\n", run_id, o.db_file, ran,
+               counts.logged, counts.planned, wall_s, next);
   }
 }
 
 /// Each method's setup by name, each loaded once on the first trial's scene (bad input throws).
 std::map<std::string, const TrialSetup*> checked_setups(const ExperimentOptions& o, const sim::Scene& scene,
-                                                        const std::vector<MethodSetup>& setups, const TrialSpec& first) {
+                                                        const std::vector<MethodSetup>& setups,
+                                                        const TrialSpec& first) {
   std::map<std::string, const TrialSetup*> setup_of;
   for (const MethodSetup& m : setups) {
     setup_of[m.method] = &m.setup;
@@ -436,7 +438,8 @@ int run_experiment(const ExperimentOptions& options) {
     fmt::print("{}\n", out.dump());
     return 0;
   }
-  print_results(o, *database, run_id, {ran, done.size() + static_cast<std::size_t>(ran), plan.size(), complete, wall_s});
+  print_results(o, *database, run_id,
+                {ran, done.size() + static_cast<std::size_t>(ran), plan.size(), complete, wall_s});
   return 0;
 }
 
