@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include "nodes/pose_ports.hpp"  // the text form "x;y;theta" of a Pose2 entry written as a string
+
 namespace c2f::app {
 
 std::optional<geometry::Pose2> object_target(const bt::Blackboard& bb, const std::string& name,

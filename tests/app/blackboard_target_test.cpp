@@ -22,6 +22,14 @@ TEST(BlackboardTarget, OwnEntryFirstThenTheSharedTargetForOneObject) {
   EXPECT_DOUBLE_EQ(object_target(*bb, "", 1)->x_m, 0.3);  // no name: "target" alone
 }
 
+TEST(BlackboardTarget, AnEntryWrittenAsTextIsParsed) {
+  // A scene's <Blackboard> entry of a tree that declares no Pose2 port stays text until read.
+  auto bb = bt::Blackboard::create();
+  bb->set_from_string("target", "380;0;90");
+  ASSERT_TRUE(object_target(*bb, "", 1));
+  EXPECT_NEAR(object_target(*bb, "", 1)->x_m, 0.38, 1e-12);
+}
+
 TEST(BlackboardTarget, AnEntryThatIsNoPoseIsNoTarget) {
   auto bb = bt::Blackboard::create();
   bb->set("target", std::string("somewhere"));
