@@ -4,6 +4,7 @@
 //   geometry::Pose4  "x;y;z;r"     mm, mm, mm, deg (an end-effector pose)
 //   nodes::ObjectSize "l;w;h[;n]"  mm (bounding rectangle length >= width, height; n faces, from vision)
 // Include this header wherever these types are used as ports or blackboard entries.
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -26,6 +27,20 @@ struct ObjectSize {
 
 /// The footprint the pushing geometry works with.
 inline control::Footprint footprint(const ObjectSize& s) { return {s.length_m, s.width_m, s.faces}; }
+
+/// Whether vision saw a sphere resting on the table. CoarseReach reports one its views confirm
+/// as round with length = width = height = the diameter. When its views disagree (under the
+/// realistic camera errors by 1-2 %, as much as a cylinder's), its disc model reads a sphere's
+/// silhouette as a disc at about the height of the sphere's centre, while an upright
+/// cylinder's disc is its top: a round outline at 0.8-1.25 radii above the table is taken for
+/// a sphere (the catalogue's cylinders read at 1.7-1.8 radii; a can as squat as its radius would
+/// pass for a sphere).
+inline bool is_sphere(const ObjectSize& s) {
+  if (s.faces != 0 || !(s.width_m > 0)) return false;
+  const double radius_m = s.width_m / 2;
+  const bool confirmed = std::abs(s.height_m - s.length_m) < 1e-6 && std::abs(s.width_m - s.length_m) < 1e-6;
+  return confirmed || (s.height_m >= 0.8 * radius_m && s.height_m <= 1.25 * radius_m);
+}
 
 }  // namespace c2f::nodes
 

@@ -48,6 +48,14 @@ geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector
 }
 
 Eigen::Vector2d PushSkill::centre_estimate(const PushReading& r) const {
+  if (size_.faces == 0) {
+    // Round: the contact normal points at the centre (a sphere's from below its equator).
+    const double dome_height_m =
+        robot().end_effector_pose().z_m + robot().tactile_calibration().p_FlangeDomeCentre_m.z();
+    return control::estimate_round_object_centre(r.X_TableSensor, robot().tactile_calibration().dome_radius_m,
+                                                 dome_height_m, r.contact.depth_m, r.contact.angle_rad,
+                                                 {size_.width_m / 2, is_sphere(size_)});
+  }
   return control::estimate_object_centre(r.X_TableSensor, robot().tactile_calibration().dome_radius_m,
                                          r.contact.depth_m, r.contact.angle_rad, half_extent_m_,
                                          pusher_->contact_offset_m());

@@ -9,6 +9,7 @@
 #include "geometry/angles.hpp"
 #include "control/termination.hpp"
 #include "geometry/units.hpp"
+#include "nodes/push_planning.hpp"
 
 namespace c2f::nodes {
 
@@ -40,7 +41,10 @@ std::string PushStage3::begin() {
     return {};
   }
   direction_rad_ = to_go_m >= 0 ? target_.theta_rad : geometry::wrap_angle(target_.theta_rad + geometry::kPi);
-  start_approach(plan_for(object, direction_rad_));
+  // Near the arm's inner reach (a large object barely moved by stages 1-2) with a shorter standoff.
+  start_approach(first_reachable_plan(robot().end_effector_pose(), object, footprint(size_), {direction_rad_},
+                                      plan_params(), context().workspace)
+                     .plan);
   set_pushed_face(object, direction_rad_);
   return {};
 }

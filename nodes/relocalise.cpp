@@ -45,7 +45,11 @@ bt::NodeStatus Relocalise::running() {
     phase_ = Phase::kAbove;
     return bt::NodeStatus::kRunning;
   }
-  const ObjectSelection seen = select_object(observe_objects(robot(), size_.height_m), expected_);
+  // A sphere's silhouette is centred on the ray through its centre: read it on the centre's
+  // plane, and keep the radius CoarseReach measured (the disc model reads a sphere small).
+  const bool sphere = is_sphere(size_);
+  const double plane_m = sphere ? size_.width_m / 2 : size_.height_m;
+  const ObjectSelection seen = select_object(observe_objects(robot(), plane_m), expected_);
   if (!seen.object) return fail(seen.why);
   if (seen.object->cut_by_border()) return fail("the object is cut by the camera image border");
   const std::optional<perception::ObjectObservation>& obs = seen.object->observation;
@@ -56,7 +60,8 @@ bt::NodeStatus Relocalise::running() {
     return bt::NodeStatus::kRunning;
   }
   set_output("object_pose", obs->pose);
-  set_output("object_size", ObjectSize{obs->length_m, obs->width_m, size_.height_m, obs->faces});
+  set_output("object_size", sphere && obs->faces == 0 ? size_
+                                                       : ObjectSize{obs->length_m, obs->width_m, size_.height_m, obs->faces});
   emit_localisation("relocalise", obs->pose, obs->length_m, obs->width_m);
   return succeed("object at " + bt::StringConverter<geometry::Pose2>::to_string(obs->pose));
 }

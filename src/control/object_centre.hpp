@@ -34,6 +34,33 @@ double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double do
 /// moves of the sensor add to o separately; a sideways slide of the object itself is not seen.
 double contact_offset_after_turn_m(double offset_m, double centre_to_dome_m, double turn_rad);
 
+/// A round object as vision measured it: a sphere resting on the table (centre at height
+/// `radius_m`) or an upright cylinder, whose side is vertical where the dome touches it.
+struct RoundObject {
+  double radius_m = 0;
+  bool sphere = false;
+};
+
+/// The horizontal distance (m) from the dome's centre to a round object's centre axis. The
+/// contact normal of a round object points at its centre, so no offset along a face enters.
+/// - Cylinder: as a flat face along the normal: R - depth cos(alpha) + radius.
+/// - Sphere: the dome's centre, `dome_height_m` above the table, and the sphere's, `radius_m`
+///   above it, are R + radius - delta apart along the line of centres, which rises at the
+///   elevation phi, sin phi = (radius - dome height) / (R + radius); delta, the indentation
+///   along that line, is the tactile depth's horizontal part times cos phi. The horizontal
+///   distance is sqrt((R + radius - delta)^2 - (radius - dome height)^2): 2.9 mm less than the
+///   flat-face figure for a 38 mm sphere touched by a 20 mm dome 20 mm above the table.
+/// Precondition: radius_m > 0, dome_radius_m > 0.
+double round_centre_distance_m(double dome_radius_m, double dome_height_m, double contact_depth_m,
+                               double contact_angle_rad, const RoundObject& object);
+
+/// A round object's centre in the table frame (m): the dome centre plus
+/// round_centre_distance_m along the contact normal (at `contact_angle_rad` from x_S). Unlike
+/// estimate_object_centre, no contact offset: the normal itself says where the centre is.
+Eigen::Vector2d estimate_round_object_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
+                                             double dome_height_m, double contact_depth_m, double contact_angle_rad,
+                                             const RoundObject& object);
+
 /// The contact point on the object's surface in the table frame (the foot of the dome centre on
 /// the face), same assumptions.
 Eigen::Vector2d estimate_contact_point(const geometry::Pose2& X_TableSensor, double dome_radius_m,

@@ -69,3 +69,35 @@ TEST(ObjectCentre, TurnSlidesTheFaceUnderTheDome) {
   const Eigen::Vector2d stale = estimate_object_centre(X_TableSensor, R, depth_along_x, turn, half, offset_before);
   EXPECT_GT((stale - centre).norm(), 0.009);
 }
+
+TEST(ObjectCentre, CylinderCentreIsTheRadiusBehindTheContact) {
+  // A 33 mm can touched 1 mm deep, straight ahead: 20 - 1 + 33 mm.
+  EXPECT_NEAR(round_centre_distance_m(0.02, 0.02, 0.001, 0.0, {0.033, false}), 0.052, 1e-12);
+  // A contact at 30 deg: the centre lies along the contact normal, whatever the sensor heading.
+  const Eigen::Vector2d c = estimate_round_object_centre({0.1, 0.0, kPi / 2}, 0.02, 0.02, 0.0, kPi / 6, {0.03, false});
+  EXPECT_NEAR((c - Eigen::Vector2d(0.1, 0.0)).norm(), 0.05, 1e-12);
+  EXPECT_NEAR(std::atan2(c.y(), c.x() - 0.1), kPi / 2 + kPi / 6, 1e-12);
+}
+
+TEST(ObjectCentre, SphereTouchedBelowItsEquatorIsNearer) {
+  // A 38 mm sphere resting on the table, the 20 mm dome's centre 20 mm up: touching without
+  // indentation, the centres are 58 mm apart along a line rising 18 mm.
+  const double touching = round_centre_distance_m(0.02, 0.02, 0.0, 0.0, {0.038, true});
+  EXPECT_NEAR(touching, std::sqrt(0.058 * 0.058 - 0.018 * 0.018), 1e-12);
+  EXPECT_LT(touching, 0.058 - 0.0025);
+  // Pressed in by delta along the line of centres: the depth map sees delta / cos(phi) along x.
+  const double cos_phi = std::sqrt(1 - (0.018 / 0.058) * (0.018 / 0.058)), delta = 0.0008;
+  const double pressed = round_centre_distance_m(0.02, 0.02, delta / cos_phi, 0.0, {0.038, true});
+  EXPECT_NEAR(pressed, std::sqrt((0.058 - delta) * (0.058 - delta) - 0.018 * 0.018), 1e-12);
+  // At its equator's height the sphere is a cylinder to the dome.
+  EXPECT_NEAR(round_centre_distance_m(0.02, 0.038, 0.001, 0.0, {0.038, true}),
+              round_centre_distance_m(0.02, 0.038, 0.001, 0.0, {0.038, false}), 1e-12);
+}
+
+TEST(ObjectCentre, RoundCentreFollowsTheNormalNotAFaceOffset) {
+  // The flat-face estimate with a 5 mm offset moves sideways; the round one stays on the normal.
+  const Eigen::Vector2d flat = estimate_object_centre({0, 0, 0}, 0.02, 0.001, 0.1, 0.03, 0.005);
+  const Eigen::Vector2d round = estimate_round_object_centre({0, 0, 0}, 0.02, 0.02, 0.001, 0.1, {0.03, false});
+  EXPECT_NEAR(std::atan2(round.y(), round.x()), 0.1, 1e-12);
+  EXPECT_GT((flat - round).norm(), 0.004);
+}
