@@ -187,3 +187,16 @@ ALTER TABLE samples ADD COLUMN object_index INTEGER;
 -- The simulator's realism profile in force for the run (sim/realism.hpp): 'ideal' or
 -- 'realistic'; NULL for runs logged before it was recorded and for the real robot.
 ALTER TABLE runs ADD COLUMN realism TEXT;
+
+-- @migration 6
+-- Table III's rows include the vision-only baseline (method 'vision', trees/vision_only.xml;
+-- issue 19) beside single- and multi-stage. table3_by_run reads this view by name.
+DROP VIEW IF EXISTS table3;
+CREATE VIEW table3 AS
+SELECT t.run_id, t.id AS trial_id, t.object, t.method, t.status,
+       ABS(t.error_x_mm)      AS abs_error_x_mm,
+       ABS(t.error_y_mm)      AS abs_error_y_mm,
+       ABS(t.error_theta_deg) AS abs_error_theta_deg
+FROM trials AS t
+WHERE t.method IN ('single', 'multi', 'vision') AND t.status IN ('success', 'failure')
+  AND t.error_x_mm IS NOT NULL AND t.error_y_mm IS NOT NULL;

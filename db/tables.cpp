@@ -93,6 +93,12 @@ std::vector<Table3Row> table3_summary(Database& database, std::optional<std::int
       row.x_test = welch_t_test(single->second.x, multi->second.x);
       row.y_test = welch_t_test(single->second.y, multi->second.y);
     }
+    row.vision = method_errors(object, "vision");
+    const auto vision = columns.find({object, "vision"});
+    if (vision != columns.end() && multi != columns.end()) {
+      row.vision_x_test = welch_t_test(vision->second.x, multi->second.x);
+      row.vision_y_test = welch_t_test(vision->second.y, multi->second.y);
+    }
     rows.push_back(std::move(row));
   }
   return rows;
@@ -143,6 +149,53 @@ std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<
          layout_columns(cells);
 }
 
+namespace {
+/// Table III with the vision-only column: per error, single, vision-only, multi, then p single
+/// vs multi and p vision vs multi.
+std::string format_table3_with_vision(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference,
+                                      std::string_view reference_label, bool one_sided) {
+  const auto count = [](const std::optional<MethodErrors>& e) { return e ? e->x_mm.n : 0; };
+  const auto method_cell = [](const std::optional<MethodErrors>& errors, auto field) -> std::string {
+    return errors ? cell(field(*errors)) : "N/A";
+  };
+  const auto x = [](const MethodErrors& e) { return std::optional<MeanStd>(e.x_mm); };
+  const auto y = [](const MethodErrors& e) { return std::optional<MeanStd>(e.y_mm); };
+  const auto theta = [](const MethodErrors& e) { return e.theta_deg; };
+  const auto row_cells = [&](const std::string& label, const Table3Row& row) {
+    return std::vector<std::string>{
+        label,
+        fmt::format("{}/{}/{}", count(row.single), count(row.vision), count(row.multi)),
+        method_cell(row.single, x),
+        method_cell(row.vision, x),
+        method_cell(row.multi, x),
+        format_p_value(p_of(row.x_test, one_sided)),
+        format_p_value(p_of(row.vision_x_test, one_sided)),
+        method_cell(row.single, y),
+        method_cell(row.vision, y),
+        method_cell(row.multi, y),
+        format_p_value(p_of(row.y_test, one_sided)),
+        format_p_value(p_of(row.vision_y_test, one_sided)),
+        method_cell(row.single, theta),
+        method_cell(row.vision, theta),
+        method_cell(row.multi, theta)};
+  };
+  std::vector<std::vector<std::string>> cells{
+      {"", "", "x error (mm)", "", "", "", "", "y error (mm)", "", "", "", "", "θ (degrees)", "", ""},
+      {"Object", "n (s/v/m)", "Single-stage", "Vision-only", "Multi-stage", "p (s/m)", "p (v/m)", "Single-stage",
+       "Vision-only", "Multi-stage", "p (s/m)", "p (v/m)", "Single-stage", "Vision-only", "Multi-stage"}};
+  for (const Table3Row& row : rows) {
+    cells.push_back(row_cells(row.object, row));
+    if (const Table3Row* other = find_object(reference, row.object)) {
+      cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
+    }
+  }
+  return fmt::format("Table III. Mean and standard deviation of pose absolute error in the fine phase "
+                     "(p: Welch's t-test, {}; s/m single vs multi, v/m vision-only vs multi)\n",
+                     one_sided ? "one-sided, multi-stage error smaller" : "two-sided") +
+         layout_columns(cells);
+}
+}  // namespace
+
 std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference,
                           std::string_view reference_label, bool one_sided) {
   const auto n_text = [](const Table3Row& row) {
@@ -167,6 +220,9 @@ std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<
                                     method_cells(row.single, theta),
                                     method_cells(row.multi, theta)};
   };
+  if (std::any_of(rows.begin(), rows.end(), [](const Table3Row& r) { return r.vision.has_value(); })) {
+    return format_table3_with_vision(rows, reference, reference_label, one_sided);
+  }
   std::vector<std::vector<std::string>> cells{
       {"", "", "x error (mm)", "", "", "y error (mm)", "", "", "θ (degrees)", ""},
       {"Object", "n (s/m)", "Single-stage", "Multi-stage", "p-value", "Single-stage", "Multi-stage", "p-value",
@@ -206,8 +262,14 @@ nlohmann::json to_json(const Table3Row& row) {
     return {{"t", result->t}, {"dof", result->dof}, {"p_two_sided", result->p_two_sided},
             {"p_single_greater", result->p_a_greater}};
   };
-  return {{"object", row.object}, {"single", method(row.single)}, {"multi", method(row.multi)},
-          {"x_test", test(row.x_test)}, {"y_test", test(row.y_test)}};
+  nlohmann::json out{{"object", row.object}, {"single", method(row.single)}, {"multi", method(row.multi)},
+                     {"x_test", test(row.x_test)}, {"y_test", test(row.y_test)}};
+  if (row.vision) {
+    out["vision"] = method(row.vision);
+    out["vision_x_test"] = test(row.vision_x_test);
+    out["vision_y_test"] = test(row.vision_y_test);
+  }
+  return out;
 }
 
 }  // namespace c2f::db

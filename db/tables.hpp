@@ -33,6 +33,10 @@ struct Table3Row {
   std::optional<MethodErrors> single, multi;
   /// Welch's t-test single vs multi (a = single, b = multi). nullopt when undefined.
   std::optional<WelchResult> x_test, y_test;
+  /// The vision-only baseline (method "vision", trees/vision_only.xml), when the run has it, and
+  /// Welch's t-test vision vs multi (a = vision, b = multi).
+  std::optional<MethodErrors> vision;
+  std::optional<WelchResult> vision_x_test, vision_y_test;
 };
 
 /// Objects in order of their first trial. `run_id` restricts to one run.
@@ -49,7 +53,8 @@ std::string format_p_value(std::optional<double> p);
 std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<Table2Row>* reference = nullptr,
                           std::string_view reference_label = "paper");
 /// `one_sided`: print p that the multi-stage error is smaller (the paper's wording) instead
-/// of the two-sided p.
+/// of the two-sided p. When a row of `rows` has the vision-only method, each error group gets a
+/// Vision-only column and a second p-value (vision vs multi); otherwise the paper's layout.
 std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference = nullptr,
                           std::string_view reference_label = "paper", bool one_sided = false);
 

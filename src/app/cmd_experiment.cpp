@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/experiment/experiment.hpp"
+#include "app/experiment/friction_sweep.hpp"
 #include "app/registry.hpp"
 
 namespace c2f::app {
@@ -16,6 +17,7 @@ using experiment::Protocol;
 struct CliOptions {
   ExperimentOptions run;
   std::vector<std::string> sets;
+  std::string friction;  ///< --friction TABLE,SENSOR
 };
 
 void add_common(CLI::App& cmd, CliOptions& o, Protocol protocol) {
@@ -61,14 +63,23 @@ void add_experiment_command(CLI::App& app, CommandContext& context) {
     const bool fine = protocol == Protocol::kFine;
     CLI::App* cmd = experiment->add_subcommand(
         fine ? "fine" : "coarse",
-        fine ? "Table III: single- vs multi-stage pushing from 3 initial positions to a fixed target"
+        fine ? "Table III: single-stage, vision-only and multi-stage pushing from 3 initial positions to a fixed target"
              : "Table II: coarse localisation of objects at random poses");
     add_common(*cmd, *o, protocol);
     if (fine) {
-      cmd->add_option("--methods", o->run.methods, "single, multi or both")
+      cmd->add_option("--methods", o->run.methods,
+                      "single, vision (the vision-only baseline: look, push straight toward the target, look again; "
+                      "no touch), multi; any of them")
           ->delimiter(',')
-          ->check(CLI::IsMember({"single", "multi"}))
+          ->check(CLI::IsMember({"single", "vision", "multi"}))
           ->capture_default_str();
+      cmd->add_option("--vision-tree", o->run.vision_tree_file, "Vision-only tree (default trees/vision_only.xml)");
+      cmd->add_option("--friction", o->friction,
+                      "Object-table and sensor friction of every trial, TABLE,SENSOR (sets <Table friction>, "
+                      "<Tactile friction> and each catalogue object's friction)");
+      cmd->add_flag("--friction-sweep", o->run.friction_sweep,
+                    "Run the friction corners (object-table 0.065 and 0.6 x sensor 0.3 and 1.0), one run each; "
+                    "default --trials 10 and --methods multi; prints success and mean errors per object and corner");
       cmd->add_option("--tree", o->run.tree_file, "Multi-stage tree (default trees/push_to_pose.xml; e.g. trees/push_with_retry.xml)");
       cmd->add_option("--single-tree", o->run.single_tree_file, "Single-stage tree (default trees/single_stage.xml)");
       cmd->add_option("--tactile", o->run.tactile, "Contact-pose estimator of every pushing skill")
@@ -94,6 +105,8 @@ void add_experiment_command(CLI::App& app, CommandContext& context) {
           }
           run.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
         }
+        if (!o->friction.empty()) run.friction = experiment::parse_friction_argument(o->friction);
+        if (run.friction_sweep && cmd->count("--methods") == 0) run.methods = {"multi"};
         context.exit_code = experiment::run_experiment(run);
       } catch (const experiment::ExperimentBadInput& e) {
         fmt::print(stderr, "c2f experiment: {}\n", e.message);

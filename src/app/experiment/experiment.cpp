@@ -14,6 +14,8 @@
 #include <set>
 #include <sstream>
 
+#include "app/experiment/friction_sweep.hpp"
+#include "app/experiment/methods.hpp"
 #include "app/experiment/paper_reference.hpp"
 #include "app/experiment/parallel_runner.hpp"
 #include "app/experiment/port_overrides.hpp"
@@ -78,7 +80,7 @@ std::vector<MethodSetup> make_setups(const ExperimentOptions& o, const sim::Scen
   for (const std::string& method : methods) {
     MethodSetup m;
     m.method = method;
-    m.tree_file = method == "coarse" ? "" : method == "single" ? o.single_tree_file : o.tree_file;
+    m.tree_file = method == "coarse" ? "" : method_tree_file(o, method);
     const std::string source = m.tree_file.empty() ? kCoarseTreeSource : m.tree_file;
     const std::string xml = m.tree_file.empty() ? kCoarseTreeXml : read_text(m.tree_file, "--tree");
     OverriddenTree tree;
@@ -207,6 +209,7 @@ ExperimentOptions resolve_defaults(ExperimentOptions o) {
   if (o.scene_file.empty()) o.scene_file = find_data_file("sim/scenes/push_single.xml");
   if (o.tree_file.empty()) o.tree_file = find_data_file("trees/push_to_pose.xml");
   if (o.single_tree_file.empty()) o.single_tree_file = find_data_file("trees/single_stage.xml");
+  if (o.vision_tree_file.empty()) o.vision_tree_file = default_vision_tree_file();
   return o;
 }
 
@@ -221,6 +224,10 @@ std::vector<std::string> experiment_arguments(const ExperimentOptions& o) {
     if (std::find(o.methods.begin(), o.methods.end(), "single") != o.methods.end()) {
       a.insert(a.end(), {"--single-tree", o.single_tree_file});
     }
+    if (std::find(o.methods.begin(), o.methods.end(), "vision") != o.methods.end()) {
+      a.insert(a.end(), {"--vision-tree", o.vision_tree_file});
+    }
+    if (o.friction) a.insert(a.end(), {"--friction", friction_argument(*o.friction)});
     if (!o.tactile.empty()) a.insert(a.end(), {"--tactile", o.tactile});
     if (o.push != "discrete") a.insert(a.end(), {"--push", o.push});
   }
@@ -235,12 +242,18 @@ std::string canonical_command(const ExperimentOptions& o) {
 }
 
 int run_experiment(const ExperimentOptions& options) {
+  if (options.friction_sweep) return run_friction_sweep(options);
+  return run_experiment(options, nullptr);
+}
+
+int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* json) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const ExperimentOptions o = resolve_defaults(options);
+  ExperimentOptions o = resolve_defaults(options);
+  if (json != nullptr) o.json = true;
   if (o.trials < 1) throw ExperimentBadInput{fmt::format("--trials {}: must be >= 1", o.trials)};
   if (o.jobs < 1) throw ExperimentBadInput{fmt::format("--jobs {}: must be >= 1", o.jobs)};
   if (o.max_trials < 0) throw ExperimentBadInput{fmt::format("--max-trials {}: must be >= 0", o.max_trials)};
-  if (o.protocol == Protocol::kFine && o.methods.empty()) throw ExperimentBadInput{"--methods: give single, multi or both"};
+  if (o.protocol == Protocol::kFine && o.methods.empty()) throw ExperimentBadInput{"--methods: give single, vision, multi or several"};
   const std::optional<ShardSpec> shard = o.shard.empty() ? std::nullopt : std::optional(parse_shard_spec(o.shard));
   if (!o.slurm_dir.empty()) {
     if (shard) throw ExperimentBadInput{"--shard: not with --slurm (the array job gives each task its shard)"};
@@ -252,6 +265,7 @@ int run_experiment(const ExperimentOptions& options) {
   try {
     scene = sim::load_scene(o.scene_file);
     if (!o.realism.empty()) sim::set_realism_profile(scene, o.realism);
+    if (o.friction) set_friction_corner(scene, *o.friction);
     for (const std::string& object : o.objects) {
       sim::Scene probe = scene;
       sim::set_object_type(probe, 0, object);
@@ -363,6 +377,10 @@ int run_experiment(const ExperimentOptions& options) {
     nlohmann::ordered_json out = results_json(*database, run_id, o.protocol == Protocol::kCoarse, o.objects, o.methods,
                                               o.one_sided, o.no_db ? std::nullopt : std::optional(run_id), wall_s);
     out["realism"] = sim::realism_label(scene.realism);
+    if (json != nullptr) {
+      *json = std::move(out);
+      return 0;
+    }
     fmt::print("{}\n", out.dump());
     return 0;
   }

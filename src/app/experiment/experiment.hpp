@@ -3,6 +3,8 @@
 // trial database as one run, summarised with the database's Table II / III functions and printed
 // beside the paper's numbers (paper_reference.hpp).
 #include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +23,11 @@ struct ExperimentOptions {
   std::string scene_file;        ///< empty: sim/scenes/push_single.xml
   std::string tree_file;         ///< fine, multi-stage tree; empty: trees/push_to_pose.xml
   std::string single_tree_file;  ///< fine, single-stage tree; empty: trees/single_stage.xml
+  std::string vision_tree_file;  ///< fine, vision-only tree; empty: trees/vision_only.xml (methods.hpp)
+  /// --friction TABLE,SENSOR: the object-table and sensor friction of every trial
+  /// (friction_sweep.hpp); nullopt: the scene's and the catalogue's.
+  std::optional<std::pair<double, double>> friction;
+  bool friction_sweep = false;  ///< --friction-sweep: the four corners, one run each
   std::string tactile;           ///< "", "geometric" or "learned": the pushing skills' estimator
   std::string vision;            ///< "", "geometric" or "learned": CoarseReach's localisation
   std::string push = "discrete";  ///< "discrete" or "continuous": the pushing skills' motion
@@ -63,5 +70,7 @@ ExperimentOptions resolve_defaults(ExperimentOptions o);
 /// Runs the experiment and prints the table (or --json). Returns the exit code: 0 when the
 /// run's trials ran (whatever their outcome). Throws ExperimentBadInput.
 int run_experiment(const ExperimentOptions& options);
+/// The same, storing the --json summary in `*json` instead of printing anything on stdout.
+int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* json);
 
 }  // namespace c2f::app::experiment

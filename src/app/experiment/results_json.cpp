@@ -67,7 +67,8 @@ nlohmann::ordered_json results_json(db::Database& database, std::int64_t run_id,
                                    {"x_mm", nullptr}, {"y_mm", nullptr}, {"theta_deg", nullptr}, {"p_x", nullptr},
                                    {"p_y", nullptr}};
         if (found != nullptr) {
-          const std::optional<db::MethodErrors>& e = method == "single" ? found->single : found->multi;
+          const std::optional<db::MethodErrors>& e =
+              method == "single" ? found->single : method == "vision" ? found->vision : found->multi;
           if (e) {
             row["n"] = e->x_mm.n;
             row["x_mm"] = pair(e->x_mm);
@@ -76,6 +77,10 @@ nlohmann::ordered_json results_json(db::Database& database, std::int64_t run_id,
           }
           row["p_x"] = p_value(found->x_test, one_sided);
           row["p_y"] = p_value(found->y_test, one_sided);
+          if (found->vision) {
+            row["p_x_vision"] = p_value(found->vision_x_test, one_sided);
+            row["p_y_vision"] = p_value(found->vision_y_test, one_sided);
+          }
         }
         rows.push_back(row);
       }
