@@ -82,14 +82,16 @@ bt::NodeStatus CoarseReach::start() {
     } catch (const perception::ModelError& e) {
       return fail(fmt::format("vision = 'learned': {}", e.what()));
     }
-    learned_->start(look);
-    return running_learned();
   }
-  // Without `near` the object is expected anywhere in view (one object; vision="learned" does not select).
+  // Without `near` the object is expected anywhere in view (one object).
   expected_ = expectation_from_ports(get_input<std::string>("near"), get_input<double>("near_radius_mm"),
                                      get_input<std::string>("expected_size_mm"), get_input<int>("expected_faces"),
                                      get_input<double>("size_tolerance_mm"), {look.x_m, look.y_m},
                                      std::numeric_limits<double>::infinity());
+  if (learned_) {
+    learned_->start(look, expected_, mm_to_m(get_input<double>("top_guess_mm")));
+    return running_learned();
+  }
   look_z_m_ = look.z_m;
   bottleneck_z_m_ = mm_to_m(get_input<double>("bottleneck_height_mm"));
   converge_m_ = mm_to_m(get_input<double>("converge_mm"));

@@ -8,6 +8,7 @@
 
 #include "geometry/pose.hpp"
 #include "nodes/pose_ports.hpp"
+#include "nodes/vision.hpp"
 #include "nodes/waypoint_motion.hpp"
 #include "perception/coarse_model.hpp"
 #include "perception/coarse_reach.hpp"
@@ -28,7 +29,12 @@ class LearnedCoarseLoop {
   LearnedCoarseLoop& operator=(const LearnedCoarseLoop&) = delete;
 
   /// Begins a new loop: first a straight move of the end effector to `look_from` (table frame).
-  void start(const geometry::Pose4& look_from);
+  /// Every image is first searched for the object `expected` describes (select_object, the
+  /// outlines read on the plane z = `top_guess_m`, as the geometric path does before it has
+  /// measured the top): when none or several match, the loop fails with select_object's reason;
+  /// when other objects are in view, they are painted over with the table's colour
+  /// (keep_only_object) before the models see the image, so f and g drive toward the intended one.
+  void start(const geometry::Pose4& look_from, const ObjectExpectation& expected, double top_guess_m);
   /// Call once per tick. Each image is taken with the arm at rest after the previous move.
   /// kDone: the arm is at the measured bottleneck and result() holds the object; kFailed: why in
   /// failure() (the arm is not stopped here; the caller fails the skill).
@@ -42,6 +48,8 @@ class LearnedCoarseLoop {
   State failed(std::string reason);
 
   perception::CoarseModel f_, g_;
+  ObjectExpectation expected_;
+  double top_guess_m_ = 0.05;
   perception::CoarseReachParams params_;
   std::optional<perception::CoarseReachPlanner> planner_;
   WaypointMotion motion_;
@@ -56,5 +64,11 @@ class LearnedCoarseLoop {
 /// bounding rectangle on the outline's plane, the top's height (a sphere's top is its diameter
 /// above the table, its outline read at the centre), and the face count (0 = round).
 ObjectSize learned_object_size(const perception::CoarseResult& result);
+
+/// `image` with every pixel of `object_mask` (segment_objects) outside `keep`'s outline (grown by
+/// `margin_px`) set to the mean colour of the pixels outside `object_mask` (the table): the other
+/// objects vanish, `keep` and the table stay as they were. Pure.
+cv::Mat keep_only_object(const cv::Mat& image, const cv::Mat& object_mask, const perception::Blob& keep,
+                         int margin_px = 3);
 
 }  // namespace c2f::nodes

@@ -40,9 +40,15 @@ bool size_matches(const perception::ObjectObservation& obs, const ObjectExpectat
 }  // namespace
 
 std::vector<SeenObject> observe_objects(robot::Robot& robot, double top_height_m) {
-  const cv::Mat mask = perception::segment_objects(robot.camera_image());
-  const robot::CameraCalibration& camera = robot.camera_calibration();
-  const geometry::Pose4 X_TableFlange = robot.end_effector_pose();
+  const cv::Mat image = robot.camera_image();
+  return observe_objects(image, robot.camera_calibration(), robot.end_effector_pose(), top_height_m);
+}
+
+std::vector<SeenObject> observe_objects(const cv::Mat& image, const robot::CameraCalibration& camera,
+                                        const geometry::Pose4& X_TableFlange, double top_height_m,
+                                        cv::Mat* object_mask) {
+  const cv::Mat mask = perception::segment_objects(image);
+  if (object_mask != nullptr) *object_mask = mask;
   std::vector<SeenObject> seen;
   for (perception::Blob& blob : perception::find_blobs(mask)) {
     const auto centre = visible_part_centre(blob, camera, X_TableFlange, top_height_m);

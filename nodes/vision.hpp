@@ -31,6 +31,11 @@ struct SeenObject {
 /// Every object in the current camera image (blobs of at least SegmentationParams::min_area_px
 /// whose centroid reaches the plane z = `top_height_m`), in the segmentation's order.
 std::vector<SeenObject> observe_objects(robot::Robot& robot, double top_height_m);
+/// The same in `image`, taken with the end effector at `X_TableFlange`; `object_mask` (if given)
+/// receives the segmentation mask the blobs came from.
+std::vector<SeenObject> observe_objects(const cv::Mat& image, const robot::CameraCalibration& camera,
+                                        const geometry::Pose4& X_TableFlange, double top_height_m,
+                                        cv::Mat* object_mask = nullptr);
 
 /// What a skill knows about the object it is meant to act on, before seeing it: where it should
 /// be (table frame) and how far from there it may be; optionally its size (bounding rectangle,

@@ -7,7 +7,10 @@
 #include <string>
 
 #include "geometry/units.hpp"
+#include "nodes/learned_coarse_loop.hpp"
 #include "nodes/vision.hpp"
+#include "perception/segmentation.hpp"
+#include <opencv2/imgproc.hpp>
 #include "skill_harness.hpp"
 
 namespace c2f::nodes::testing {
@@ -129,6 +132,49 @@ TEST(CoarseReachSelection, WithoutNearTwoObjectsInViewAreAmbiguous) {
   ASSERT_EQ(h.run(), NodeStatus::kFailure);
   EXPECT_NE(h.context().last_failure.find("ambiguous"), std::string::npos) << h.context().last_failure;
   EXPECT_NE(h.context().last_failure.find("anywhere in view"), std::string::npos) << h.context().last_failure;
+}
+
+TEST(CoarseReachLearnedSelection, ReachesTheIntendedObjectWhenAnotherIsNearerTheImageCentre) {
+  SkillHarness h = can_under_the_camera();
+  h.load("<CoarseReach vision=\"learned\" look_from=\"300;0;250;0\" near=\"280;75\" near_radius_mm=\"40\"/>");
+  const NodeStatus status = h.run();
+  if (status == NodeStatus::kFailure) {
+    // Allowed only when it names why it could not tell the objects apart; never the can.
+    EXPECT_NE(h.context().last_failure.find("ambiguous"), std::string::npos) << h.context().last_failure;
+    return;
+  }
+  ASSERT_EQ(status, NodeStatus::kSuccess);
+  const auto pose = h.get<geometry::Pose2>("object_pose");
+  EXPECT_LT(m_to_mm((pose.position() - h.object_pose(0).position()).norm()), 3.0) << "the cuboid, not the can";
+  EXPECT_EQ(h.get<ObjectSize>("object_size").faces, 4);
+}
+
+TEST(CoarseReachLearnedSelection, FailsNamingTheAmbiguityWhenBothMatch) {
+  SkillHarness h = can_under_the_camera();
+  h.load("<CoarseReach vision=\"learned\" look_from=\"300;0;250;0\" near=\"290;40\" near_radius_mm=\"100\"/>");
+  ASSERT_EQ(h.run(), NodeStatus::kFailure);
+  EXPECT_NE(h.context().last_failure.find("ambiguous: 2 objects"), std::string::npos) << h.context().last_failure;
+}
+
+TEST(CoarseReachLearnedSelection, WithoutNearTwoObjectsInViewAreAmbiguous) {
+  SkillHarness h = can_under_the_camera();
+  h.load("<CoarseReach vision=\"learned\" look_from=\"300;0;250;0\"/>");
+  ASSERT_EQ(h.run(), NodeStatus::kFailure);
+  EXPECT_NE(h.context().last_failure.find("anywhere in view"), std::string::npos) << h.context().last_failure;
+}
+
+TEST(KeepOnlyObject, PaintsOtherObjectsWithTheTableColour) {
+  cv::Mat image(40, 80, CV_8UC3, cv::Scalar(200, 200, 200));
+  cv::rectangle(image, {5, 5}, {20, 20}, cv::Scalar(30, 30, 160), cv::FILLED);
+  cv::rectangle(image, {50, 10}, {70, 30}, cv::Scalar(160, 30, 30), cv::FILLED);
+  const cv::Mat mask = perception::segment_objects(image);
+  const std::vector<perception::Blob> blobs = perception::find_blobs(mask);
+  ASSERT_EQ(blobs.size(), 2u);
+  const perception::Blob& right = blobs[0].centroid_px.x > 40 ? blobs[0] : blobs[1];
+  const cv::Mat out = keep_only_object(image, mask, right);
+  EXPECT_EQ(out.at<cv::Vec3b>(12, 12), cv::Vec3b(200, 200, 200));  // the left object is gone
+  EXPECT_EQ(out.at<cv::Vec3b>(20, 60), cv::Vec3b(160, 30, 30));    // the kept one stays
+  EXPECT_EQ(perception::find_blobs(perception::segment_objects(out)).size(), 1u);
 }
 
 TEST(RelocaliseSelection, FailsWhenNoObjectIsNearItsLookAt) {
