@@ -28,7 +28,8 @@ bt::PortsList VisionPush::provided_ports() {
           bt::input_port<double>("tolerance_mm", 1.0, "No push when the estimate is this close to the target (mm)"),
           bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
           bt::input_port<double>("push_speed_mm_s", 50.0, "Speed of the push (mm/s)"),
-          bt::input_port<double>("back_off_mm", 6.0, "Straight back-off after the push (mm)")};
+          bt::input_port<double>("back_off_mm", 6.0, "Straight back-off after the push (mm)"),
+          bt::input_port<int>("stage", 1, "Which push of the tree (1..3): the pictures colour its path by it")};
 }
 
 bt::NodeStatus VisionPush::start() {
@@ -44,6 +45,9 @@ bt::NodeStatus VisionPush::start() {
   if (!(back_off_mm >= 0)) return fail(fmt::format("back_off_mm = {}: must be >= 0", back_off_mm));
   back_off_m_ = mm_to_m(back_off_mm);
   if (!control::is_valid(footprint(size))) return fail("object_size: not a valid outline");
+  stage_ = get_input<int>("stage");
+  if (stage_ < 1 || stage_ > 3) return fail(fmt::format("stage = {}: must be 1, 2 or 3", stage_));
+  estimate_ = object;
 
   const robot::TactileCalibration calib = robot().tactile_calibration();
   const double reach = calib.p_FlangeDomeCentre_m.head<2>().norm() + calib.dome_radius_m + size.length_m / 2;
@@ -74,6 +78,10 @@ bt::NodeStatus VisionPush::start() {
 bt::NodeStatus VisionPush::running() {
   const WaypointMotion::State s = motion_.empty() ? WaypointMotion::State::kDone : motion_.update(robot());
   if (s == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
+  if (phase_ == Phase::kPush && context().events != nullptr) {
+    // The sensor's path while it pushes blind, with the vision estimate it pushes from.
+    context().events->on_push_sample({time_s(), path(), stage_, robot().end_effector_pose(), estimate_, false, 0, 0});
+  }
   if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
   switch (phase_) {
     case Phase::kApproach:

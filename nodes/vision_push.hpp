@@ -6,7 +6,8 @@
 // and back off. The tree looks again (Relocalise) between pushes; trees/vision_only.xml makes
 // as many pushes as the multi-stage tree has pushing stages.
 // Ports: target (Pose2), object_pose ("{object_pose}", vision), object_size ("{object_size}"),
-// tolerance_mm, push_height_mm, push_speed_mm_s, back_off_mm.
+// tolerance_mm, push_height_mm, push_speed_mm_s, back_off_mm, stage (which of the tree's pushes:
+// the pictures colour the sensor's path by it; each tick of the push is a sample, not in contact).
 #include <Eigen/Core>
 #include <string>
 
@@ -37,6 +38,8 @@ class VisionPush : public SkillNode {
   double push_speed_m_s_ = 0.05;
   double back_off_m_ = 0.006;
   double distance_m_ = 0;
+  int stage_ = 1;
+  geometry::Pose2 estimate_;
 };
 
 }  // namespace c2f::nodes

@@ -10,11 +10,11 @@
   <BehaviorTree ID="VisionOnly">
     <Sequence>
       <CoarseReach look_from="{look_from}" object_pose="{object_pose}" object_size="{object_size}"/>
-      <VisionPush target="{target}" object_pose="{object_pose}" object_size="{object_size}"/>
+      <VisionPush stage="1" target="{target}" object_pose="{object_pose}" object_size="{object_size}"/>
       <CoarseReach look_from="300;0;250;0" object_pose="{object_pose}" object_size="{object_size}"/>
-      <VisionPush target="{target}" object_pose="{object_pose}" object_size="{object_size}"/>
+      <VisionPush stage="2" target="{target}" object_pose="{object_pose}" object_size="{object_size}"/>
       <CoarseReach look_from="300;0;250;0" object_pose="{object_pose}" object_size="{object_size}"/>
-      <VisionPush target="{target}" object_pose="{object_pose}" object_size="{object_size}"/>
+      <VisionPush stage="3" target="{target}" object_pose="{object_pose}" object_size="{object_size}"/>
       <Retract height_mm="150"/>
     </Sequence>
   </BehaviorTree>
