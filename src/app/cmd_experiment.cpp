@@ -105,7 +105,13 @@ void add_experiment_command(CLI::App& app, CommandContext& context) {
           }
           run.sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
         }
-        if (!o->friction.empty()) run.friction = experiment::parse_friction_argument(o->friction);
+        if (!o->friction.empty()) {
+          try {
+            run.friction = experiment::parse_friction_argument(o->friction);
+          } catch (const std::invalid_argument& e) {
+            throw experiment::ExperimentBadInput{e.what()};
+          }
+        }
         if (run.friction_sweep && cmd->count("--methods") == 0) run.methods = {"multi"};
         context.exit_code = experiment::run_experiment(run);
       } catch (const experiment::ExperimentBadInput& e) {

@@ -142,6 +142,28 @@ TEST_F(Queries, Table3MeanStdAndWelch) {
   EXPECT_NE(format_table3(rows, nullptr, "paper", true).find("0.0274"), std::string::npos);
 }
 
+TEST(Table3Format, TheVisionOnlyColumnAndItsPValueWhenARowHasIt) {
+  std::vector<Table3Row> rows(1);
+  rows[0].object = "cuboid";
+  rows[0].single = MethodErrors{{30, 6.0, 3.0}, {30, 5.0, 3.0}, std::nullopt};
+  rows[0].vision = MethodErrors{{30, 2.5, 1.5}, {30, 2.0, 1.5}, MeanStd{30, 20.0, 10.0}};
+  rows[0].multi = MethodErrors{{30, 1.0, 0.5}, {30, 1.5, 0.5}, MeanStd{30, 1.0, 0.5}};
+  rows[0].x_test = WelchResult{0, 0, 0.00001, 0};
+  rows[0].y_test = WelchResult{0, 0, 0.0002, 0};
+  rows[0].vision_x_test = WelchResult{0, 0, 0.0123, 0};
+  rows[0].vision_y_test = WelchResult{0, 0, 0.0456, 0};
+  const std::string text = format_table3(rows);
+  EXPECT_NE(text.find("n (s/v/m)  Single-stage  Vision-only  Multi-stage  p (s/m)   p (v/m)"), std::string::npos) << text;
+  EXPECT_NE(text.find("cuboid  30/30/30   6.0 ± 3.0     2.5 ± 1.5    1.00 ± 0.50  < 0.0001  0.0123"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("0.0002   0.0456"), std::string::npos) << text;
+  EXPECT_EQ(to_json(rows[0])["vision_y_test"]["p_two_sided"].get<double>(), 0.0456);
+  // Without the vision method: the paper's layout, unchanged.
+  rows[0].vision.reset();
+  EXPECT_EQ(format_table3(rows).find("Vision-only"), std::string::npos);
+  EXPECT_FALSE(to_json(rows[0]).contains("vision"));
+}
+
 TEST_F(Queries, Table3ViewAggregatesInSql) {
   auto database = reader();
   Statement select = database.prepare(

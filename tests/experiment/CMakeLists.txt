@@ -1,6 +1,7 @@
 # The experiment harness (helper H): its pure parts linked from source, and the command end to end.
 set(experiment_src ${PROJECT_SOURCE_DIR}/src/app/experiment)
 add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp
+  friction_corner_test.cpp ${experiment_src}/friction_corner.cpp
   ${experiment_src}/shard.cpp ${experiment_src}/slurm_sweep.cpp ${experiment_src}/trial_plan.cpp
   ${experiment_src}/paper_reference.cpp ${experiment_src}/port_overrides.cpp
   ${experiment_src}/parallel_runner.cpp ${experiment_src}/worker_process.cpp ${experiment_src}/outcome_wire.cpp)

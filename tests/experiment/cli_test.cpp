@@ -91,6 +91,11 @@ nlohmann::ordered_json parse(const Result& r) {
   return nlohmann::ordered_json::parse(r.out);
 }
 
+/// The multi-stage mean |x| of corner `i` of a --friction-sweep --json.
+double corner_x(const nlohmann::ordered_json& sweep, std::size_t i) {
+  return sweep["corners"][i]["rows"][0]["x_mm"][0].get<double>();
+}
+
 /// What must not depend on --jobs or on interruption: the per-trial results in the database.
 nlohmann::json trial_results(const fs::path& dir, const std::string& db, std::int64_t run) {
   const Result r = run_c2f({"db", "export", "--table", "trials", "--json", "--run", std::to_string(run), "--db",
@@ -190,6 +195,48 @@ TEST_F(ExperimentCli, JsonShape) {
   EXPECT_TRUE(none["run"].is_null());
   EXPECT_EQ(none["rows"], j["rows"]);
   EXPECT_FALSE(fs::exists(dir_ / "unused.db"));
+}
+
+TEST_F(ExperimentCli, VisionOnlyMethodHasItsRowsAndPValuesAgainstMultiStage) {
+  std::vector<std::string> args = tiny_fine("vision.db", 2);
+  args.insert(args.end(), {"--methods", "vision,multi"});
+  const nlohmann::ordered_json j = parse(run_c2f(args, dir_));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][0]["method"], "vision");
+  EXPECT_EQ(j["rows"][0]["n"], 2) << j.dump();  // the table3 view has the vision trials
+  EXPECT_TRUE(j["rows"][0]["theta_deg"].is_array());
+  EXPECT_TRUE(j["rows"][1].contains("p_x_vision"));
+  EXPECT_EQ(j["rows"][0]["p_y_vision"], j["rows"][1]["p_y_vision"]);
+  // The printed table has the column; the database summary prints the same table.
+  const Result table = run_c2f({"db", "summary", "--table", "3", "--db", (dir_ / "vision.db").string()}, dir_);
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("Vision-only"), std::string::npos) << table.out;
+}
+
+TEST_F(ExperimentCli, FrictionSweepRunsTheFourCornersAndBadFrictionExitsTwo) {
+  const nlohmann::ordered_json j = parse(run_c2f({"experiment", "fine", "--friction-sweep", "--objects", "cuboid",
+                                                  "--trials", "1", "--jobs", "2", "--no-db", "--json"},
+                                                 dir_));
+  ASSERT_EQ(j["corners"].size(), 4u) << j.dump();
+  EXPECT_EQ(j["corners"][1]["table_friction"], 0.065);
+  EXPECT_EQ(j["corners"][1]["sensor_friction"], 1.0);
+  for (const auto& corner : j["corners"]) {
+    ASSERT_EQ(corner["rows"].size(), 1u);  // --methods multi by default
+    EXPECT_EQ(corner["rows"][0]["method"], "multi");
+    EXPECT_EQ(corner["rows"][0]["trials"], 1);
+    EXPECT_TRUE(corner["rows"][0]["meets_acceptance"].is_boolean());
+  }
+  // The corners differ: friction reaches the trials.
+  EXPECT_NE(corner_x(j, 0), corner_x(j, 3));
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--friction", "0.065"}, {"--friction", "0,0.3"},
+        {"--friction-sweep", "--friction", "0.1,0.3"}, {"--friction-sweep", "--shard", "1/2"}}) {
+    std::vector<std::string> args{"experiment", "fine", "--objects", "cuboid", "--trials", "1", "--no-db"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const Result r = run_c2f(args, dir_);
+    EXPECT_EQ(r.exit_code, 2) << bad[0] << " " << bad[1] << ": " << r.err;
+    EXPECT_NE(r.err.find("--friction"), std::string::npos) << r.err;
+  }
 }
 
 TEST_F(ExperimentCli, ResumeSkipsLoggedTrialsAndEndsLikeAnUninterruptedRun) {

@@ -1,6 +1,7 @@
 # `c2f experiment` (helper H): the paper's protocols, compiled into the c2f executable.
 target_sources(c2f PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/experiment.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/friction_corner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/friction_sweep.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/methods.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/outcome_wire.cpp
