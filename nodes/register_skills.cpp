@@ -58,7 +58,8 @@ void register_skills(bt::Factory& factory, std::shared_ptr<SkillContext> context
   add<Relocalise>(factory, "Relocalise", context, "Rise and localise the object again with the camera");
   add<PushStage3>(factory, "PushStage3", context, "Re-approach along the target line and push to the target");
   add<SingleStagePush>(factory, "SingleStagePush", context, "Baseline single-stage tactile pusher (Lloyd & Lepora)");
-  add<VisionPush>(factory, "VisionPush", context, "Vision-only baseline: one straight push toward the target, no touch");
+  add<VisionPush>(factory, "VisionPush", context,
+                  "Vision-only baseline: one straight push toward the target, no touch");
   add<MoveTo>(factory, "MoveTo", context, "Straight end-effector move to a pose");
   add<Retract>(factory, "Retract", context, "Rise straight up");
   add<ObjectAtPose>(factory, "ObjectAtPose", context, "Vision check: is the object at the target within tolerance?");

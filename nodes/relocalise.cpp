@@ -60,8 +60,8 @@ bt::NodeStatus Relocalise::running() {
     return bt::NodeStatus::kRunning;
   }
   set_output("object_pose", obs->pose);
-  set_output("object_size", sphere && obs->faces == 0 ? size_
-                                                       : ObjectSize{obs->length_m, obs->width_m, size_.height_m, obs->faces});
+  const ObjectSize measured{obs->length_m, obs->width_m, size_.height_m, obs->faces};
+  set_output("object_size", sphere && obs->faces == 0 ? size_ : measured);
   emit_localisation("relocalise", obs->pose, obs->length_m, obs->width_m);
   return succeed("object at " + bt::StringConverter<geometry::Pose2>::to_string(obs->pose));
 }

@@ -23,7 +23,8 @@ geometry::Pose4 blind_push_end(const geometry::Pose4& contact, double direction_
 
 bt::PortsList VisionPush::provided_ports() {
   return {bt::input_port<geometry::Pose2>("target", "Target object pose \"x;y;theta\" (mm, mm, deg), table frame"),
-          bt::input_port<geometry::Pose2>("object_pose", "{object_pose}", "Last vision estimate of the object pose (mm, mm, deg)"),
+          bt::input_port<geometry::Pose2>("object_pose", "{object_pose}",
+                                          "Last vision estimate of the object pose (mm, mm, deg)"),
           bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size from vision \"l;w;h\" (mm)"),
           bt::input_port<double>("tolerance_mm", 1.0, "No push when the estimate is this close to the target (mm)"),
           bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
@@ -39,7 +40,9 @@ bt::NodeStatus VisionPush::start() {
   const double tolerance_mm = get_input<double>("tolerance_mm");
   if (!(tolerance_mm > 0)) return fail(fmt::format("tolerance_mm = {}: must be > 0", tolerance_mm));
   const double speed_mm_s = get_input<double>("push_speed_mm_s");
-  if (!(speed_mm_s > 0 && speed_mm_s <= 300)) return fail(fmt::format("push_speed_mm_s = {}: must be in (0, 300]", speed_mm_s));
+  if (!(speed_mm_s > 0 && speed_mm_s <= 300)) {
+    return fail(fmt::format("push_speed_mm_s = {}: must be in (0, 300]", speed_mm_s));
+  }
   push_speed_m_s_ = mm_to_m(speed_mm_s);
   const double back_off_mm = get_input<double>("back_off_mm");
   if (!(back_off_mm >= 0)) return fail(fmt::format("back_off_mm = {}: must be >= 0", back_off_mm));
@@ -63,8 +66,8 @@ bt::NodeStatus VisionPush::start() {
   const double direction = std::atan2(to_target.y(), to_target.x());
   const control::PushPlanParams params =
       push_plan_params(calib, mm_to_m(get_input<double>("push_height_mm")), size.height_m);
-  const ReachablePlan chosen =
-      first_reachable_plan(robot().end_effector_pose(), object, footprint(size), {direction}, params, context().workspace);
+  const ReachablePlan chosen = first_reachable_plan(robot().end_effector_pose(), object, footprint(size),
+                                                    {direction}, params, context().workspace);
   push_end_ = blind_push_end(chosen.plan.contact_pose, direction, distance_m_);
   if (!context().workspace.reaches(push_end_)) {
     return fail(fmt::format("the push's end ({:.0f}, {:.0f}) mm is out of the arm's reach", m_to_mm(push_end_.x_m),
@@ -89,8 +92,8 @@ bt::NodeStatus VisionPush::running() {
       phase_ = Phase::kPush;
       return running();
     case Phase::kPush: {
-      const geometry::Pose4 back = blind_push_end(robot().end_effector_pose(), robot().end_effector_pose().r_rad + geometry::kPi,
-                                                  back_off_m_);
+      const geometry::Pose4 ee = robot().end_effector_pose();
+      const geometry::Pose4 back = blind_push_end(ee, ee.r_rad + geometry::kPi, back_off_m_);
       motion_ = WaypointMotion({back}, push_speed_m_s_);
       phase_ = Phase::kBackOff;
       return running();

@@ -153,8 +153,10 @@ TEST(Table3Format, TheVisionOnlyColumnAndItsPValueWhenARowHasIt) {
   rows[0].vision_x_test = WelchResult{0, 0, 0.0123, 0};
   rows[0].vision_y_test = WelchResult{0, 0, 0.0456, 0};
   const std::string text = format_table3(rows);
-  EXPECT_NE(text.find("n (s/v/m)  Single-stage  Vision-only  Multi-stage  p (s/m)   p (v/m)"), std::string::npos) << text;
-  EXPECT_NE(text.find("cuboid  30/30/30   6.0 ± 3.0     2.5 ± 1.5    1.00 ± 0.50  < 0.0001  0.0123"), std::string::npos)
+  EXPECT_NE(text.find("n (s/v/m)  Single-stage  Vision-only  Multi-stage  p (s/m)   p (v/m)"), std::string::npos)
+      << text;
+  const char* cuboid = "cuboid  30/30/30   6.0 ± 3.0     2.5 ± 1.5    1.00 ± 0.50  < 0.0001  0.0123";
+  EXPECT_NE(text.find(cuboid), std::string::npos)
       << text;
   EXPECT_NE(text.find("0.0002   0.0456"), std::string::npos) << text;
   EXPECT_EQ(to_json(rows[0])["vision_y_test"]["p_two_sided"].get<double>(), 0.0456);

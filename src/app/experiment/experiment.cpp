@@ -253,7 +253,9 @@ int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* jso
   if (o.trials < 1) throw ExperimentBadInput{fmt::format("--trials {}: must be >= 1", o.trials)};
   if (o.jobs < 1) throw ExperimentBadInput{fmt::format("--jobs {}: must be >= 1", o.jobs)};
   if (o.max_trials < 0) throw ExperimentBadInput{fmt::format("--max-trials {}: must be >= 0", o.max_trials)};
-  if (o.protocol == Protocol::kFine && o.methods.empty()) throw ExperimentBadInput{"--methods: give single, vision, multi or several"};
+  if (o.protocol == Protocol::kFine && o.methods.empty()) {
+    throw ExperimentBadInput{"--methods: give single, vision, multi or several"};
+  }
   const std::optional<ShardSpec> shard = o.shard.empty() ? std::nullopt : std::optional(parse_shard_spec(o.shard));
   if (!o.slurm_dir.empty()) {
     if (shard) throw ExperimentBadInput{"--shard: not with --slurm (the array job gives each task its shard)"};

@@ -18,7 +18,9 @@ void set_friction_corner(sim::Scene& scene, const FrictionCorner& corner) {
   scene.tactile.friction = corner.second;
 }
 
-std::string friction_argument(const FrictionCorner& corner) { return fmt::format("{},{}", corner.first, corner.second); }
+std::string friction_argument(const FrictionCorner& corner) {
+  return fmt::format("{},{}", corner.first, corner.second);
+}
 
 FrictionCorner parse_friction_argument(const std::string& text) {
   const auto bad = [&text](const std::string& why) {

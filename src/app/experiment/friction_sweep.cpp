@@ -21,7 +21,8 @@ int run_friction_sweep(const ExperimentOptions& options) {
     throw ExperimentBadInput{"--friction-sweep: not with --shard or --slurm (run --friction TABLE,SENSOR per corner)"};
   }
   if (options.resume || options.max_trials > 0) {
-    throw ExperimentBadInput{"--friction-sweep: not with --resume or --max-trials (run --friction TABLE,SENSOR per corner)"};
+    throw ExperimentBadInput{
+        "--friction-sweep: not with --resume or --max-trials (run --friction TABLE,SENSOR per corner)"};
   }
   const auto wall_start = std::chrono::steady_clock::now();
   ExperimentOptions o = options;
@@ -49,8 +50,10 @@ int run_friction_sweep(const ExperimentOptions& options) {
       if (!meets) ++failing;
       row["trials"] = o.trials;
       row["meets_acceptance"] = meets;
-      cells.push_back({fmt::format("{}", corner.first), fmt::format("{}", corner.second), row["object"].get<std::string>(),
-                       row["method"].get<std::string>(), fmt::format("{}/{}", successes, o.trials), mean_text(row["x_mm"]),
+      cells.push_back({fmt::format("{}", corner.first), fmt::format("{}", corner.second),
+                       row["object"].get<std::string>(),
+                       row["method"].get<std::string>(), fmt::format("{}/{}", successes, o.trials),
+                       mean_text(row["x_mm"]),
                        mean_text(row["y_mm"]), mean_text(row["theta_deg"]), meets ? "yes" : "no",
                        result["run"].is_null() ? "-" : fmt::format("{}", result["run"].get<std::int64_t>())});
       entry["rows"].push_back(std::move(row));
