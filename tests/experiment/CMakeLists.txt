@@ -1,5 +1,6 @@
 # The experiment harness: its parts in-process (c2f_app), and the command end to end.
-add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp)
+add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp
+  friction_corner_test.cpp)
 target_link_libraries(experiment_plan_test PRIVATE c2f_app tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main)
 gtest_discover_tests(experiment_plan_test)
 
