@@ -14,6 +14,15 @@ FaceApproach::FaceApproach(const control::PushPlan& plan, ApproachParams params)
 FaceApproach::State FaceApproach::update(robot::Robot& robot) {
   switch (phase_) {
     case Phase::kWaypoints: {
+      // Descending to the push height the dome may touch what the plan did not keep clear of
+      // (a neighbouring object): stop there rather than press on to a fault.
+      if (motion_.final_move_started() && robot.is_moving() &&
+          robot.end_effector_pose().z_m < plan_.waypoints.back().z_m + params_.watch_height_m &&
+          perception::has_contact(robot.tactile_image(), params_.watch_threshold)) {
+        robot.stop();
+        failure_ = "touched an object on the way to the push pose (a neighbour in the path?); stopped";
+        return State::kFailed;
+      }
       const WaypointMotion::State s = motion_.update(robot);
       if (s == WaypointMotion::State::kRefused) {
         failure_ = "path to the push pose refused: " + motion_.refusal();

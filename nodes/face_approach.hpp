@@ -18,6 +18,12 @@ struct ApproachParams {
   double max_approach_m = 0.03;
   /// Contact when the deepest tactile pixel reaches this level (0..255).
   int contact_threshold = perception::kDefaultContactThreshold;
+  /// On the final descent to the push pose, watch for contact once the flange is this close
+  /// above the push height (m).
+  double watch_height_m = 0.03;
+  /// ... at this level (0..255): above the contact threshold, which the realistic sensor's
+  /// noise crosses now and then (0.4 mm).
+  int watch_threshold = 20;
 };
 
 class FaceApproach {

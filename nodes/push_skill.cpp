@@ -111,6 +111,7 @@ bt::NodeStatus PushSkill::start() {
   pusher_ = std::make_unique<TactilePusher>(params, make_estimator(get_input<std::string>("tactile"), context().models_dir));
   pusher_->reset();
   inherited_centre_.reset();
+  blocked_reason_.clear();
   set_pushed_face(try_get_input<geometry::Pose2>("object_pose"), robot().end_effector_pose().r_rad);
   push_height_m_ = geometry::mm_to_m(get_input<double>("push_height_mm"));
   phase_ = Phase::kPushing;
@@ -135,6 +136,7 @@ bt::NodeStatus PushSkill::running() {
   }
   if (phase_ == Phase::kBackingOff) {
     if (robot().is_moving()) return bt::NodeStatus::kRunning;
+    if (!blocked_reason_.empty()) return fail(blocked_reason_ + ", backed off; " + summary(last_centre_));
     return succeed(summary(last_centre_));
   }
   if (!pusher_->reading_due(robot())) return bt::NodeStatus::kRunning;
@@ -166,7 +168,13 @@ bt::NodeStatus PushSkill::running() {
   }
   const double b = reading.contact.in_contact ? bearing(last_centre_, reading) : 0.0;
   const double f = reading.contact.in_contact ? forward_limit(last_centre_) : pusher_->params().forward_step_m;
-  if (std::string why = pusher_->step(robot(), reading, b, f); !why.empty()) return fail(why);
+  if (std::string why = pusher_->step(robot(), reading, b, f); !why.empty()) {
+    if (!pusher_->blocked()) return fail(why);
+    // Excessive contact: back away from the object, then report why.
+    pusher_->stop(robot());
+    blocked_reason_ = why;
+    phase_ = Phase::kStopping;
+  }
   return bt::NodeStatus::kRunning;
 }
 

@@ -74,6 +74,8 @@ class PushSkill : public SkillNode {
   double half_extent_m_ = 0;
   double steer_full_rad_ = 0.12;
   std::optional<Eigen::Vector2d> inherited_centre_;
+  /// Set when the push ended on an object that does not give way: the skill backs off, then fails.
+  std::string blocked_reason_;
   Eigen::Vector2d last_centre_ = Eigen::Vector2d::Zero();
 };
 

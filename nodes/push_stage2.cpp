@@ -20,6 +20,13 @@ bt::PortsList PushStage2::provided_ports() {
                                   "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
   p.insert(bt::input_port<geometry::Pose2>("start_estimate", "{object_estimate}",
                                           "Where the object is: the previous push's estimate, or a Relocalise's pose (mm, deg)"));
+  p.insert(bt::input_port<double>("skip_within_mm", 0.0,
+                                  "Leave the object alone when its start estimate is already this close to the target line "
+                                  "(stage 3's pursuit takes out the rest; 0: always push) (mm)"));
+  p.insert(bt::input_port<std::string>("push_side", "any",
+                                       "The side of the target line stage 2 may push from: any | left | right (left: +90 deg "
+                                       "from the target orientation); an object on the other side is left alone (a neighbour "
+                                       "there leaves no room for the sensor)"));
   p.insert(bt::input_port<double>("reapproach_deg", 30.0,
                                   "Re-approach the face opposite the line when the push must turn more than this, or the sensor is off the object (deg)"));
   return p;
@@ -30,7 +37,19 @@ std::string PushStage2::begin() {
   if (!(t_mm > 0)) return fmt::format("tolerance_mm = {}: must be > 0", t_mm);
   tolerance_m_ = geometry::mm_to_m(t_mm);
   direction_rad_.reset();
+  const double skip_mm = get_input<double>("skip_within_mm");
+  if (!(skip_mm >= 0)) return fmt::format("skip_within_mm = {}: must be >= 0", skip_mm);
+  const std::string side = get_input<std::string>("push_side");
+  if (side != "any" && side != "left" && side != "right") {
+    return fmt::format("push_side = \"{}\": must be any, left or right", side);
+  }
   if (const auto estimate = try_get_input<geometry::Pose2>("start_estimate")) {
+    const double off_line_m = control::signed_distance_to_target_line(estimate->position(), target_);
+    const bool other_side = (side == "left" && off_line_m < 0) || (side == "right" && off_line_m > 0);
+    if (std::abs(off_line_m) < geometry::mm_to_m(skip_mm) || other_side) {
+      finish_without_pushing(estimate->position());
+      return {};
+    }
     const double heading = robot().end_effector_pose().r_rad;
     direction_rad_ = control::stage2_push_direction_rad(estimate->position(), target_, size_.faces);
     const double turn = std::abs(geometry::wrap_angle(*direction_rad_ - heading));

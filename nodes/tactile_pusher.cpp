@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
+#include "control/depth_limiter.hpp"
 #include "control/object_centre.hpp"
 #include "control/sensor_twist.hpp"
 #include "geometry/angles.hpp"
@@ -30,6 +32,8 @@ void TactilePusher::reset() {
   steps_ = 0;
   last_time_s_ = -1;
   command_pose_.reset();
+  over_limit_history_ = 0;
+  blocked_ = false;
 }
 
 bool TactilePusher::reading_due(const robot::Robot& robot) const {
@@ -98,6 +102,16 @@ std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading,
     const double desired = alignment_.update(bearing_rad, 0.0, dt);
     move.lateral_m = std::clamp(control::lateral_move_to_offset_m(desired, offset_m_, params_.max_contact_offset_m),
                                 -params_.clamps.lateral_m, params_.clamps.lateral_m);
+    // The safety limiter: an object that does not give way is never pressed further in.
+    const control::LimitedMove limited =
+        control::limit_depth(control::clamp_move(move, params_.clamps), reading.contact.depth_m, params_.depth_limits);
+    move = limited.move;
+    over_limit_history_ = ((over_limit_history_ << 1U) | (limited.over_limit ? 1U : 0U)) & 0xffU;
+    if (std::popcount(over_limit_history_) >= params_.max_over_limit) {
+      blocked_ = true;
+      return fmt::format("the object does not give way (the dome reached the {:.1f} mm depth limit {} times in 8 readings)",
+                         geometry::m_to_mm(params_.depth_limits.limit_m), params_.max_over_limit);
+    }
   } else {
     if (lost_distance_m_ >= params_.recover_distance_m) {
       return fmt::format("contact lost for good (no contact after advancing {:.0f} mm)",

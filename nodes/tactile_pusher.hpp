@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "control/depth_limiter.hpp"
 #include "control/sensor_move.hpp"
 #include "control/tactile_servo.hpp"
 #include "control/target_alignment.hpp"
@@ -41,6 +42,12 @@ struct PusherParams {
   /// The largest contact offset from the face's centre (m); the skill sets it from the face.
   double max_contact_offset_m = 0.008;
   control::SensorMoveClamps clamps{.forward_m = 0.004, .normal_m = 0.002, .lateral_m = 0.002, .yaw_rad = 0.12};
+  /// The safety limiter on the measured depth (control/depth_limiter.hpp): the advance tapers
+  /// from 2.5 mm and retreats to the reference at 3.5 mm (the image saturates at 5 mm, the
+  /// simulated robot faults at 12 mm). This many of the last 8 readings at the limit: the object
+  /// does not give way and the push fails (blocked()), backed off.
+  control::DepthLimits depth_limits{.taper_start_m = 0.0025, .limit_m = 0.0035, .retreat_to_m = 0.0015};
+  int max_over_limit = 3;
   /// Without contact, advance this much per move, at most `recover_distance_m` in total.
   double recover_step_m = 0.002;
   double recover_distance_m = 0.02;
@@ -104,6 +111,9 @@ class TactilePusher {
   /// Backs the sensor straight off the object by `distance_m`; returns a refusal or empty.
   std::string back_off(robot::Robot& robot, double distance_m) const;
   int steps() const { return steps_; }
+  /// Whether the last step() failed because the object does not give way (its depth stayed at
+  /// the limiter's limit): the sensor is still in contact and should back off.
+  bool blocked() const { return blocked_; }
 
  private:
   PusherParams params_;
@@ -116,6 +126,8 @@ class TactilePusher {
   /// The pushed face's inward normal (table frame, rad) at the last reading in contact.
   std::optional<double> last_face_normal_rad_;
   int steps_ = 0;
+  unsigned over_limit_history_ = 0;  ///< bit i: the reading i steps ago was at the limit
+  bool blocked_ = false;
   double last_time_s_ = -1;
   /// Continuous mode: the flange pose and time of the velocity command in force, if any.
   std::optional<geometry::Pose4> command_pose_;

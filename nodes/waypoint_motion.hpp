@@ -21,6 +21,8 @@ class WaypointMotion {
   State update(robot::Robot& robot);
   const std::string& refusal() const { return refusal_; }
   bool empty() const { return waypoints_.empty(); }
+  /// Whether the last waypoint's move has been commanded.
+  bool final_move_started() const { return started_ && next_ == waypoints_.size(); }
 
  private:
   std::vector<geometry::Pose4> waypoints_;

@@ -7,6 +7,7 @@ add_executable(control_test
   object_centre_test.cpp
   push_face_test.cpp
   footprint_test.cpp
-  sensor_twist_test.cpp)
+  sensor_twist_test.cpp
+  depth_limiter_test.cpp)
 target_link_libraries(control_test PRIVATE c2f_control GTest::gtest_main)
 gtest_discover_tests(control_test)
