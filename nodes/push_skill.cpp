@@ -70,6 +70,7 @@ std::string PushSkill::summary(const Eigen::Vector2d& c) const {
 
 void PushSkill::finish_without_pushing(const Eigen::Vector2d& p_centre) {
   last_centre_ = p_centre;
+  set_output("object_estimate", geometry::Pose2{p_centre.x(), p_centre.y(), robot().end_effector_pose().r_rad});
   phase_ = Phase::kBackingOff;  // nothing to back off from: running() reports success at once
 }
 

@@ -45,7 +45,9 @@ TEST(DepthLimiter, NeverAdvancesFurtherThanCommanded) {
   for (double depth = 0; depth < 0.006; depth += 0.0001) {
     const LimitedMove m = limit_depth(Push(), depth, kLimits);
     EXPECT_LE(m.move.forward_m + m.move.normal_m, 0.003 + 0.0004 + 1e-12) << depth;
-    if (depth >= 0.0025) EXPECT_LE(m.move.normal_m, 0.0) << depth;
+    if (depth >= 0.0025) {
+      EXPECT_LE(m.move.normal_m, 0.0) << depth;
+    }
   }
 }
 
