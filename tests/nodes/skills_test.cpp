@@ -151,6 +151,23 @@ TEST(Failures, ContactLostForGoodFailsTheSkillWithTheReason) {
   EXPECT_FALSE(h.robot().is_moving());
 }
 
+TEST(Failures, AnObjectThatDoesNotGiveWayIsBackedOffFromNotPressedIn) {
+  // A cuboid in line with the end of the packing box's side wall (y -110..-100 mm from x ~337
+  // mm): pushed along +x it jams against the wall after ~5 mm. The depth limiter keeps the dome
+  // out of it (the simulated robot faults at 12 mm); the skill backs off and fails, saying why.
+  SkillHarness h("sim/scenes/box_packing.xml", {{"cuboid", {0.305, -0.105, 0.0}}});
+  h.set("object_pose", "305;-105;0");
+  h.set("object_size", "50;50;50");
+  h.load("<Sequence><InitialPushPose target=\"400;-105;0\"/>"
+         "<PushStage1 target=\"400;-105;0\" radius_mm=\"5\"/></Sequence>");
+  ASSERT_EQ(h.run(), NodeStatus::kFailure);
+  EXPECT_NE(h.context().last_failure.find("PushStage1: the object does not give way"), std::string::npos)
+      << h.context().last_failure;
+  EXPECT_EQ(h.context().last_failure.find("fault"), std::string::npos) << h.context().last_failure;
+  EXPECT_EQ(cv::countNonZero(h.robot().tactile_image() > 20), 0) << "backed off the object";
+  EXPECT_LT(h.object_pose().x_m, 0.316) << "the wall stopped it";
+}
+
 TEST(Failures, WithoutARobotTheSkillFailsWithAReason) {
   bt::Factory factory;
   register_skills(factory, nullptr);
