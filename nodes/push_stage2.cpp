@@ -20,13 +20,15 @@ bt::PortsList PushStage2::provided_ports() {
                                   "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
   p.insert(bt::input_port<geometry::Pose2>("start_estimate", "{object_estimate}",
                                           "Where the object is: the previous push's estimate, or a Relocalise's pose (mm, deg)"));
-  p.insert(bt::input_port<double>("skip_within_mm", 0.0,
-                                  "Leave the object alone when its start estimate is already this close to the target line "
-                                  "(stage 3's pursuit takes out the rest; 0: always push) (mm)"));
-  p.insert(bt::input_port<std::string>("push_side", "any",
-                                       "The side of the target line stage 2 may push from: any | left | right (left: +90 deg "
-                                       "from the target orientation); an object on the other side is left alone (a neighbour "
-                                       "there leaves no room for the sensor)"));
+  p.insert(bt::input_port<double>(
+      "skip_within_mm", 0.0,
+      "Leave the object alone when its start estimate is already this close to the target line "
+      "(stage 3's pursuit takes out the rest; 0: always push) (mm)"));
+  p.insert(bt::input_port<std::string>(
+      "push_side", "any",
+      "The side of the target line stage 2 may push from: any | left | right (left: +90 deg from the "
+      "target orientation); an object on the other side is left alone (a neighbour there leaves no "
+      "room for the sensor)"));
   p.insert(bt::input_port<double>("reapproach_deg", 30.0,
                                   "Re-approach the face opposite the line when the push must turn more than this, or the sensor is off the object (deg)"));
   return p;

@@ -109,8 +109,9 @@ std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading,
     over_limit_history_ = ((over_limit_history_ << 1U) | (limited.over_limit ? 1U : 0U)) & 0xffU;
     if (std::popcount(over_limit_history_) >= params_.max_over_limit) {
       blocked_ = true;
-      return fmt::format("the object does not give way (the dome reached the {:.1f} mm depth limit {} times in 8 readings)",
-                         geometry::m_to_mm(params_.depth_limits.limit_m), params_.max_over_limit);
+      return fmt::format(
+          "the object does not give way (the dome reached the {:.1f} mm depth limit {} times in 8 readings)",
+          geometry::m_to_mm(params_.depth_limits.limit_m), params_.max_over_limit);
     }
   } else {
     if (lost_distance_m_ >= params_.recover_distance_m) {

@@ -58,7 +58,8 @@ TEST(DepthLimiter, ABackOffIsKept) {
 }
 
 TEST(DepthLimiter, RejectsLimitsOutOfOrder) {
-  EXPECT_THROW(limit_depth(Push(), 0.001, DepthLimits{.taper_start_m = 0.004, .limit_m = 0.0035}), std::invalid_argument);
+  EXPECT_THROW(limit_depth(Push(), 0.001, DepthLimits{.taper_start_m = 0.004, .limit_m = 0.0035}),
+               std::invalid_argument);
   EXPECT_THROW(limit_depth(Push(), 0.001, DepthLimits{.taper_start_m = 0.001, .limit_m = 0.002, .retreat_to_m = 0.001}),
                std::invalid_argument);
 }

@@ -92,6 +92,24 @@ TEST(PushStages, Stage2FromAVisionPoseApproachesTheFaceFirst) {
   EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
 }
 
+TEST(PushStages, Stage2LeavesAnObjectAloneNearTheLineOrOnTheForbiddenSide) {
+  // The object 40 mm left of the line y = 0 (target orientation 0): skip_within_mm 50, or
+  // push_side right (pushing it would put the sensor on its left), leave it where it is.
+  for (const std::string ports : {"skip_within_mm=\"50\"", "push_side=\"right\""}) {
+    SkillHarness h(kScene, {0.30, 0.04, 0.0});
+    h.set("object_size", "50;50;50");
+    h.load("<Sequence><MoveTo pose=\"300;150;150;-90\"/>"
+           "<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\" " + ports + "/></Sequence>");
+    ASSERT_EQ(h.run(), NodeStatus::kSuccess) << ports << ": " << h.context().last_failure;
+    EXPECT_LT(distance_mm(h.object_pose(), {0.30, 0.04}), 0.5) << ports;
+  }
+  SkillHarness h(kScene, {0.30, 0.04, 0.0});
+  h.set("object_size", "50;50;50");
+  h.load("<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\" push_side=\"up\"/>");
+  ASSERT_EQ(h.run(), NodeStatus::kFailure);
+  EXPECT_NE(h.context().last_failure.find("push_side = \"up\""), std::string::npos) << h.context().last_failure;
+}
+
 TEST(PushStages, Stage3ReachesTheTargetInBothPushModes) {
   for (const std::string mode : {"discrete", "continuous"}) {
     SkillHarness h(kScene, {0.33, 0.0, 0.0});
