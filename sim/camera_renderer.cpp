@@ -117,7 +117,7 @@ cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsic
 }
 
 DistortionMaps radial_distortion_maps(const geometry::PinholeIntrinsics& K, double k1) {
-  DistortionMaps maps{cv::Mat(K.height_px, K.width_px, CV_32FC1), cv::Mat(K.height_px, K.width_px, CV_32FC1)};
+  DistortionMaps maps{cv::Mat(K.height_px, K.width_px, CV_32FC1), cv::Mat(K.height_px, K.width_px, CV_32FC1), {}, {}};
   for (int v = 0; v < K.height_px; ++v) {
     for (int u = 0; u < K.width_px; ++u) {
       const double xd = (u - K.cx_px) / K.fx_px, yd = (v - K.cy_px) / K.fy_px;
@@ -132,12 +132,14 @@ DistortionMaps radial_distortion_maps(const geometry::PinholeIntrinsics& K, doub
       maps.map_y.at<float>(v, u) = static_cast<float>(K.fy_px * y + K.cy_px);
     }
   }
+  cv::convertMaps(maps.map_x, maps.map_y, maps.fixed_xy, maps.fixed_frac, CV_16SC2);
   return maps;
 }
 
 cv::Mat apply_distortion_maps(const cv::Mat& image, const DistortionMaps& maps) {
   cv::Mat out;
-  cv::remap(image, out, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  if (!maps.fixed_xy.empty()) cv::remap(image, out, maps.fixed_xy, maps.fixed_frac, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  else cv::remap(image, out, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   return out;
 }
 
@@ -164,9 +166,10 @@ cv::Mat CameraRenderer::render(const CellSnapshot& cell, const geometry::Pinhole
     cv::Mat noise(bank_size, CV_32FC3);
     cv::RNG cv_rng(rng_());
     cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, options_.noise_sigma);
-    cv::Mat up = cv::max(noise, 0.0), down = cv::max(-noise, 0.0);
-    up.convertTo(noise_up_, CV_8UC3);
-    down.convertTo(noise_down_, CV_8UC3);
+    // The positive and the negative parts, rounded: converting to 8 bits saturates the other
+    // part to 0 (the same values as max(noise, 0) and max(-noise, 0) converted).
+    noise.convertTo(noise_up_, CV_8UC3);
+    noise.convertTo(noise_down_, CV_8UC3, -1.0);
   }
   std::uniform_int_distribution<int> offset(0, kBankMargin - 1);
   const cv::Rect roi(offset(rng_), offset(rng_), K.width_px, K.height_px);

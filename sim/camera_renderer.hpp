@@ -35,6 +35,8 @@ cv::Mat apply_radial_distortion(const cv::Mat& image, const geometry::PinholeInt
 /// The remap tables of apply_radial_distortion, to reuse for every image of one camera.
 struct DistortionMaps {
   cv::Mat map_x, map_y;  ///< CV_32FC1, for cv::remap
+  /// The same in fixed point (cv::convertMaps, 1/32 px), which cv::remap reads several times faster.
+  cv::Mat fixed_xy, fixed_frac;
 };
 DistortionMaps radial_distortion_maps(const geometry::PinholeIntrinsics& K, double k1);
 cv::Mat apply_distortion_maps(const cv::Mat& image, const DistortionMaps& maps);

@@ -51,6 +51,11 @@ SimRobot::SimRobot(Scene scene, const std::vector<PlacedObject>& objects, std::u
   true_intrinsics_.fy_px *= errors_.focal_scale;
   true_intrinsics_.cx_px += errors_.principal_offset_px.x();
   true_intrinsics_.cy_px += errors_.principal_offset_px.y();
+  if (realistic_) {
+    const ErrorModel& m = scene_.realism;
+    membrane_.emplace(MembraneErrors{m.tactile_noise_m, m.tactile_blur_px, errors_.tactile_gain, m.tactile_hysteresis},
+                      tactile_options(scene_.tactile), seed ^ 0x510e527fade682d1ULL);
+  }
   if (scene_.realism.distortion_k1 != 0) distortion_ = radial_distortion_maps(true_intrinsics_, scene_.realism.distortion_k1);
 }
 
@@ -168,7 +173,7 @@ void SimRobot::reset_history() {
   const double latency = std::max(scene_.realism.camera_latency_s, scene_.realism.tactile_latency_s);
   history_.clear();
   recorded_ = 0;
-  tactile_previous_m_ = cv::Mat();
+  if (membrane_) membrane_->reset();
   if (!realistic_) return;
   history_.resize(static_cast<std::size_t>(std::llround(latency / world_->step_s())) + 2);
   record_moment();
@@ -203,15 +208,10 @@ cv::Mat SimRobot::tactile_image() {
   const TactileRenderOptions options = tactile_options(scene_.tactile);
   if (!realistic_) return render_tactile(world_->snapshot(), world_->X_TableSensor(), options, tactile_rng_);
   const CellSnapshot cell = snapshot_ago(scene_.realism.tactile_latency_s);
-  const cv::Mat depth = tactile_depth_map(cell, cell.X_TableSensor, options);
   // Shear: the membrane dragged along the tangential load (y_S, z_S) on the sensor.
   const Eigen::Vector3d f_S = cell.X_TableSensor.linear().transpose() * world_->contact_stats().sensor_force_n;
   const Eigen::Vector2d shear = scene_.realism.tactile_shear_m_per_n * Eigen::Vector2d(f_S.y(), f_S.z());
-  const ErrorModel& m = scene_.realism;
-  const MembraneErrors membrane{m.tactile_noise_m, m.tactile_blur_px, errors_.tactile_gain, m.tactile_hysteresis};
-  const cv::Mat reported =
-      apply_membrane_errors(depth, membrane, shear, options.dome_radius_m, tactile_previous_m_, tactile_rng_);
-  return tactile_image_from_depth(reported, options, tactile_rng_);
+  return membrane_->image(tactile_depth_map(cell, cell.X_TableSensor, options, shear));
 }
 
 cv::Mat SimRobot::tactile_depth_m() const {

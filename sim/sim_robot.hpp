@@ -10,6 +10,7 @@
 // the past (latency) and commands take effect late. Under the ideal model none of this runs.
 #include <deque>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "robot/robot.hpp"
@@ -18,6 +19,7 @@
 #include "sim/physics_monitor.hpp"
 #include "sim/realism.hpp"
 #include "sim/scene.hpp"
+#include "sim/tactile_membrane.hpp"
 #include "sim/tactile_renderer.hpp"
 #include "sim/world.hpp"
 
@@ -110,7 +112,7 @@ class SimRobot final : public robot::Robot {
   std::string late_refusal_;
   std::vector<Moment> history_;  ///< ring buffer, one entry per step
   std::uint64_t recorded_ = 0;
-  cv::Mat tactile_previous_m_;
+  std::optional<TactileMembrane> membrane_;  ///< the realistic tactile image (none when ideal)
   /// The true camera's intrinsics and, with distortion, its remap tables (made once).
   geometry::PinholeIntrinsics true_intrinsics_;
   DistortionMaps distortion_;

@@ -17,9 +17,11 @@ struct TactileRenderOptions {
   double noise_sigma_m = 0.0;
 };
 
-/// The indentation delta(y, z) in metres (CV_64FC1, N x N), no noise.
+/// The indentation delta(y, z) in metres (CV_64FC1, N x N), no noise. With `shift_yz_m` each
+/// pixel shows the indentation at its centre minus the shift (the map moved by the shift along
+/// y_S, z_S: the membrane's shear), sampled exactly.
 cv::Mat tactile_depth_map(const CellSnapshot& cell, const Eigen::Isometry3d& X_TableSensor,
-                          const TactileRenderOptions& options);
+                          const TactileRenderOptions& options, const Eigen::Vector2d& shift_yz_m = Eigen::Vector2d::Zero());
 
 /// The 8-bit image of a depth map: round(255 * min(delta / full_scale, 1)), with the options'
 /// contact noise (where delta > 0) drawn from `rng`.
