@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "geometry/units.hpp"
 #include "sim/shape_mesh.hpp"
 
 namespace c2f::sim {
@@ -79,6 +80,20 @@ class Painter {
     for (const auto& p : polys_) cv::fillConvexPoly(image, p.pts, p.colour, cv::LINE_8, kShift);
   }
 
+  /// The table-plane polygon `pts_T` (z = 0) in fixed-point pixels (fillConvexPoly's kShift),
+  /// clipped to the near plane; empty when it is all behind the camera.
+  std::vector<cv::Point> project(const std::vector<Eigen::Vector3d>& pts_T) const {
+    std::vector<Eigen::Vector3d> pts_C;
+    for (const auto& p : pts_T) pts_C.push_back(X_CT_ * p);
+    pts_C = clip_near(pts_C);
+    std::vector<cv::Point> out;
+    if (pts_C.size() < 3) return out;
+    const double scale = double(1 << kShift);
+    for (const auto& p : pts_C)
+      out.emplace_back(cvRound((K_.fx_px * p.x() / p.z() + K_.cx_px) * scale), cvRound((K_.fy_px * p.y() / p.z() + K_.cy_px) * scale));
+    return out;
+  }
+
  private:
   const geometry::PinholeIntrinsics& K_;
   Eigen::Isometry3d X_CT_;
@@ -87,10 +102,103 @@ class Painter {
   std::vector<Polygon> polys_;
 };
 
+
+/// The table-frame vertices of a solid at X_TO (its faces' corners).
+std::vector<Eigen::Vector3d> solid_vertices(const ObjectSpec& spec, const Eigen::Isometry3d& X_TO, int segments) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const Face& f : shape_faces(spec, segments))
+    for (const auto& v : f.vertices) pts.push_back(X_TO * v);
+  return pts;
+}
+
+/// The shadow a convex solid casts on the table along the light (toward `light_T`): the convex
+/// hull of its vertices projected along the light onto z = 0.
+std::vector<Eigen::Vector3d> shadow_on_table(const std::vector<Eigen::Vector3d>& pts_T, const Eigen::Vector3d& light_T) {
+  std::vector<cv::Point2f> flat;
+  for (const auto& p : pts_T) {
+    const Eigen::Vector3d q = p - (p.z() / light_T.z()) * light_T;
+    flat.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()));
+  }
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(flat, hull);
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& h : hull) out.emplace_back(h.x, h.y, 0.0);
+  return out;
+}
+
+/// The tactile sensor as solids: the dome (a sphere at the sensor frame's origin) and its body (a
+/// cylinder of the dome's radius, 30 mm long, behind it along -x_S), as sim::World models them.
+void add_end_effector(Painter& painter, const CellSnapshot& cell) {
+  const double R = cell.dome_radius_m;
+  ObjectSpec dome;
+  dome.shape = ShapeKind::kSphere;
+  dome.radius_m = R;
+  dome.height_m = 2 * R;
+  dome.colour = {200, 200, 200};  // the white silicone skin
+  painter.add_solid(dome, cell.X_TableSensor * Eigen::Translation3d(0, 0, -R), 16);
+  ObjectSpec body;
+  body.shape = ShapeKind::kCylinder;
+  body.radius_m = R;
+  body.height_m = 0.03;
+  body.colour = {40, 40, 40};  // the black printed body
+  painter.add_solid(body, cell.X_TableSensor * Eigen::Translation3d(-0.03, 0, 0) *
+                              Eigen::AngleAxisd(geometry::kPi / 2, Eigen::Vector3d::UnitY()), 16);
+}
+
+/// Multiplies the image by the table's texture seen from the camera (gain 1 off the table).
+void apply_table_texture(cv::Mat& image, const cv::Mat& texture, const TableSpec& t, const geometry::PinholeIntrinsics& K,
+                         const Eigen::Isometry3d& X_CT) {
+  // Texture pixel (u, v) -> table point (x_min + (u + 0.5) s, y_min + (v + 0.5) s, 0) -> image.
+  const double s = kTextureMmPerPx * 1e-3;
+  Eigen::Matrix3d A;
+  A << s, 0, t.x_min_m + 0.5 * s, 0, s, t.y_min_m + 0.5 * s, 0, 0, 1;
+  Eigen::Matrix3d Rt;
+  Rt.col(0) = X_CT.linear().col(0);
+  Rt.col(1) = X_CT.linear().col(1);
+  Rt.col(2) = X_CT.translation();
+  Eigen::Matrix3d Km;
+  Km << K.fx_px, 0, K.cx_px, 0, K.fy_px, K.cy_px, 0, 0, 1;
+  const Eigen::Matrix3d H = Km * Rt * A;
+  cv::Matx33d Hcv;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) Hcv(r, c) = H(r, c);
+  cv::Mat gain, gain3, f;
+  cv::warpPerspective(texture, gain, Hcv, image.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(1.0));
+  cv::cvtColor(gain, gain3, cv::COLOR_GRAY2BGR);
+  image.convertTo(f, CV_32FC3);
+  cv::multiply(f, gain3, f);
+  f.convertTo(image, CV_8UC3);
+}
+
 }  // namespace
 
+cv::Mat make_table_texture(const TableSpec& t, double contrast, std::uint64_t seed) {
+  const int w = std::max(1, static_cast<int>(std::ceil((t.x_max_m - t.x_min_m) * 1e3 / kTextureMmPerPx)));
+  const int h = std::max(1, static_cast<int>(std::ceil((t.y_max_m - t.y_min_m) * 1e3 / kTextureMmPerPx)));
+  cv::RNG rng(seed);
+  // Blotches: noise on a 20 mm grid, smoothly interpolated; it also bends the grain.
+  cv::Mat coarse(h / 10 + 2, w / 10 + 2, CV_32FC1), blotch, wander;
+  rng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
+  cv::resize(coarse, blotch, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
+  rng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
+  cv::resize(coarse, wander, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
+  const double period_px = (4.0 + 5.0 * rng.uniform(0.0, 1.0)) / kTextureMmPerPx;
+  cv::Mat texture(h, w, CV_32FC1);
+  for (int v = 0; v < h; ++v) {
+    const float* b = blotch.ptr<float>(v);
+    const float* d = wander.ptr<float>(v);
+    float* out = texture.ptr<float>(v);
+    for (int u = 0; u < w; ++u) {
+      // Grain runs along x: stripes across y, their phase bent by the wander field.
+      const double grain = std::sin(2 * geometry::kPi * (v + 6.0 * d[u]) / period_px);
+      out[u] = static_cast<float>(1.0 + contrast * (0.6 * grain + 0.4 * b[u]));
+    }
+  }
+  return texture;
+}
+
 cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
-                      const Eigen::Isometry3d& X_TableCamera, const Lighting& lighting) {
+                      const Eigen::Isometry3d& X_TableCamera, const Lighting& lighting, const CameraRealism& realism) {
   const double gain = lighting.gain;
   const Eigen::Vector3d light = lighting.direction_T.normalized();
   const Eigen::Isometry3d X_CT = X_TableCamera.inverse();
@@ -104,15 +212,64 @@ cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsic
                    {0, 0, 1}, t.colour);
     table.paint(image);
   }
-  Painter painter(K, X_CT, p_TC, light, gain);
+  if (!realism.table_texture.empty()) apply_table_texture(image, realism.table_texture, t, K, X_CT);
+  std::vector<std::pair<ObjectSpec, Eigen::Isometry3d>> solids;
   for (const Wall& w : cell.walls) {
     Eigen::Isometry3d X_TW = Eigen::Isometry3d::Identity();
     X_TW.translate(Eigen::Vector3d(w.pose.x_m, w.pose.y_m, 0));
     X_TW.rotate(Eigen::AngleAxisd(w.pose.theta_rad, Eigen::Vector3d::UnitZ()));
-    painter.add_solid(wall_spec(w), X_TW, 4);
+    solids.emplace_back(wall_spec(w), X_TW);
   }
-  for (const ObjectState& o : cell.objects) painter.add_solid(o.spec, o.X_TableObject, 40);
+  if (realism.shadow > 0) {
+    // Shadows on the table: where an object or wall blocks the light, only the ambient share
+    // (1 - shadow) of the table's brightness is left.
+    Painter projector(K, X_CT, p_TC, light, gain);
+    cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(0));
+    auto cast = [&](const ObjectSpec& spec, const Eigen::Isometry3d& X_TO, int segments) {
+      const std::vector<cv::Point> pts = projector.project(shadow_on_table(solid_vertices(spec, X_TO, segments), light));
+      if (!pts.empty()) cv::fillConvexPoly(mask, pts, cv::Scalar(255), cv::LINE_8, kShift);
+    };
+    for (const auto& [spec, X_TW] : solids) cast(spec, X_TW, 4);
+    for (const ObjectState& o : cell.objects) cast(o.spec, o.X_TableObject, 40);
+    cv::Mat dark;
+    image.convertTo(dark, -1, 1.0 - realism.shadow);
+    dark.copyTo(image, mask);
+  }
+  Painter painter(K, X_CT, p_TC, light, gain);
+  for (const auto& [spec, X_TW] : solids) painter.add_solid(spec, X_TW, 4);
+  const bool see_through = realism.glass_transparency > 0;
+  for (const ObjectState& o : cell.objects)
+    if (!(see_through && o.spec.glass)) painter.add_solid(o.spec, o.X_TableObject, 40);
+  if (realism.end_effector) add_end_effector(painter, cell);
   painter.paint(image);
+  if (see_through) {
+    // Glass: what lies behind shows through (the table, its shadow), tinted by the glass's own
+    // shaded colour, with a bright rim where the walls are seen edge-on.
+    for (const ObjectState& o : cell.objects) {
+      if (!o.spec.glass) continue;
+      cv::Mat layer = image.clone(), mask(image.size(), CV_8UC1, cv::Scalar(0));
+      Painter glass(K, X_CT, p_TC, light, gain);
+      glass.add_solid(o.spec, o.X_TableObject, 40);
+      glass.paint(layer);
+      cv::Mat diff;
+      cv::absdiff(layer, image, diff);
+      cv::cvtColor(diff, mask, cv::COLOR_BGR2GRAY);
+      cv::Mat blended;
+      cv::addWeighted(image, realism.glass_transparency, layer, 1.0 - realism.glass_transparency, 0.0, blended);
+      blended.copyTo(image, mask);
+      // The rim: the outline of the glass's silhouette.
+      std::vector<std::vector<cv::Point>> outline;
+      const cv::Mat silhouette = mask > 0;
+      cv::findContours(silhouette, outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+      cv::polylines(image, outline, true, cv::Scalar(245, 245, 245) * gain, 1, cv::LINE_AA);
+    }
+  }
+  // The end effector in front of the glass stays in front.
+  if (see_through && realism.end_effector) {
+    Painter effector(K, X_CT, p_TC, light, gain);
+    add_end_effector(effector, cell);
+    effector.paint(image);
+  }
   return image;
 }
 
@@ -151,7 +308,7 @@ cv::Mat apply_radial_distortion(const cv::Mat& image, const geometry::PinholeInt
 CameraRenderer::CameraRenderer(CameraRenderOptions options, std::uint64_t seed) : options_(options), rng_(seed) {}
 
 cv::Mat CameraRenderer::render(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
-                               const Eigen::Isometry3d& X_TableCamera) {
+                               const Eigen::Isometry3d& X_TableCamera, const CameraRealism& realism) {
   Lighting lighting;
   if (options_.lighting_variation > 0) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -159,7 +316,7 @@ cv::Mat CameraRenderer::render(const CellSnapshot& cell, const geometry::Pinhole
     lighting.direction_T.x() += 2 * options_.lighting_variation * u(rng_);
     lighting.direction_T.y() += 2 * options_.lighting_variation * u(rng_);
   }
-  cv::Mat image = render_camera(cell, K, X_TableCamera, lighting);
+  cv::Mat image = render_camera(cell, K, X_TableCamera, lighting, realism);
   if (options_.noise_sigma <= 0) return image;
   const cv::Size bank_size(K.width_px + kBankMargin, K.height_px + kBankMargin);
   if (noise_up_.size() != bank_size) {

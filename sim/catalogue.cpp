@@ -122,7 +122,7 @@ ObjectSpec parse_object(const XmlSource& src, const tinyxml2::XMLElement& e) {
   o.defined_at = src.where(e);
   o.name = required_text(src, e, "name");
   const std::string shape = required_text(src, e, "shape");
-  std::vector<std::string> allowed{"name", "shape", "mass_kg", "friction", "colour", "rolling_mm"};
+  std::vector<std::string> allowed{"name", "shape", "mass_kg", "friction", "colour", "rolling_mm", "material"};
   if (shape == "box") {
     o.shape = ShapeKind::kBox;
     o.size_x_m = positive_mm(src, e, "size_x_mm");
@@ -169,6 +169,11 @@ ObjectSpec parse_object(const XmlSource& src, const tinyxml2::XMLElement& e) {
   if (o.friction < 0 || o.friction > 5) src.fail(e, "friction", fmt::format("must be in [0, 5], got {}", o.friction));
   o.colour = parse_colour(src, e);
   o.rolling_resistance_m = mm_to_m(number_attr(src, e, "rolling_mm", 0));
+  if (auto material = text_attr(e, "material")) {
+    if (*material != "opaque" && *material != "glass")
+      src.fail(e, "material", fmt::format("expected 'opaque' or 'glass', got '{}'", *material));
+    o.glass = *material == "glass";
+  }
   if (o.rolling_resistance_m < 0 || o.rolling_resistance_m > o.bounding_radius_m())
     src.fail(e, "rolling_mm", "must be between 0 and the object's radius");
   if (o.bounding_radius_m() > 0.5 || o.height_m > 0.5)

@@ -41,6 +41,8 @@ struct ObjectSpec {
   /// rolling_resistance_m x normal force. Matters for spheres (an apple is not a ball).
   double rolling_resistance_m = 0;
   Colour colour;
+  /// material="glass": the realism model draws it partly see-through (the camera only).
+  bool glass = false;
   /// Where it was defined ("sim/objects.xml:12").
   std::string defined_at;
 

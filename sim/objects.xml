@@ -11,7 +11,7 @@
   <Object name="hexagon"   shape="regular_prism" sides="6" radius_mm="30" height_mm="50"      mass_kg="0.25" friction="0.40" colour="#2e86c1"/>
   <Object name="octagon"   shape="regular_prism" sides="8" radius_mm="30" height_mm="50"      mass_kg="0.28" friction="0.40" colour="#27ae60"/>
   <!-- The paper's real set, modelled. -->
-  <Object name="glass_jar" shape="cylinder"      radius_mm="35" height_mm="60"                mass_kg="0.45" friction="0.30" colour="#7fb3d5"/>
+  <Object name="glass_jar" shape="cylinder"      radius_mm="35" height_mm="60"                mass_kg="0.45" friction="0.30" colour="#7fb3d5" material="glass"/>
   <Object name="apple"     shape="sphere"        radius_mm="38" rolling_mm="12"               mass_kg="0.20" friction="0.60" colour="#a93226"/>
   <Object name="can"       shape="cylinder"      radius_mm="33" height_mm="58"                mass_kg="0.40" friction="0.35" colour="#d4ac0d"/>
   <!-- Extras: a long box and an irregular convex prism (vertex list). -->

@@ -56,6 +56,10 @@ const std::vector<RealismAttribute>& realism_attributes() {
       {"sensor_mount_mm", kMm, &ErrorModel::sensor_mount_m, true},
       {"object_size_mm", kMm, &ErrorModel::object_size_m, true},
       {"friction_field_pct", kPct, &ErrorModel::friction_field_frac, true},
+      {"shadow_pct", kPct, &ErrorModel::shadow_frac, true},
+      {"table_texture_pct", kPct, &ErrorModel::table_texture_frac, true},
+      {"end_effector", 1.0, &ErrorModel::end_effector_drawn, true},
+      {"glass_transparency_pct", kPct, &ErrorModel::glass_transparency_frac, true},
   };
   return table;
 }
@@ -84,6 +88,12 @@ ErrorModel profile_defaults(RealismProfile profile) {
   m.sensor_mount_m = 0.5 * kMm;
   m.object_size_m = 0.5 * kMm;
   m.friction_field_frac = 10 * kPct;
+  // Camera realism: the texture and see-through glass are on; shadows and the end effector are
+  // off by default (docs/realism.md: the segmentation does not cope with them yet).
+  m.shadow_frac = 0;
+  m.table_texture_frac = 10 * kPct;
+  m.end_effector_drawn = 0;
+  m.glass_transparency_frac = 70 * kPct;
   return m;
 }
 
@@ -96,6 +106,10 @@ ErrorModel make_error_model(RealismProfile profile, const std::vector<std::pair<
     if (!found) throw std::invalid_argument(fmt::format("unknown realism source '{}'", name));
     if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("'{}' must be finite", name));
     if (found->non_negative && value < 0) throw std::invalid_argument(fmt::format("'{}' must be >= 0, got {}", name, value));
+    if (found->member == &ErrorModel::end_effector_drawn && value != 0 && value != 1)
+      throw std::invalid_argument(fmt::format("'end_effector' must be 0 or 1, got {}", value));
+    if ((found->member == &ErrorModel::shadow_frac || found->member == &ErrorModel::glass_transparency_frac) && value > 100)
+      throw std::invalid_argument(fmt::format("'{}' must be <= 100, got {}", name, value));
     m.*(found->member) = value * found->to_si;
   }
   return m;

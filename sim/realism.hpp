@@ -51,6 +51,10 @@ struct ErrorModel {
   double sensor_mount_m = 0;      ///< σ per axis of the dome's true offset vs its calibration
   double object_size_m = 0;       ///< σ of each object's size error (its bounding radius)
   double friction_field_frac = 0; ///< RMS relative variation of the table's friction over the area
+  double shadow_frac = 0;         ///< share of the light an object's shadow on the table takes away
+  double table_texture_frac = 0;  ///< contrast (amplitude of the relative brightness) of the table's texture
+  double end_effector_drawn = 0;  ///< 1: the camera image shows the end effector where it is in view
+  double glass_transparency_frac = 0;  ///< share of what lies behind a glass object that shows through it
 
   /// True when every source is zero: the simulator is the idealised one.
   bool ideal() const;

@@ -53,6 +53,11 @@ SimRobot::SimRobot(Scene scene, const std::vector<PlacedObject>& objects, std::u
   true_intrinsics_.cy_px += errors_.principal_offset_px.y();
   if (realistic_) {
     const ErrorModel& m = scene_.realism;
+    camera_realism_.shadow = m.shadow_frac;
+    camera_realism_.glass_transparency = m.glass_transparency_frac;
+    camera_realism_.end_effector = m.end_effector_drawn != 0;
+    if (m.table_texture_frac > 0)
+      camera_realism_.table_texture = make_table_texture(scene_.table, m.table_texture_frac, seed ^ 0x1f83d9abfb41bd6bULL);
     membrane_.emplace(MembraneErrors{m.tactile_noise_m, m.tactile_blur_px, errors_.tactile_gain, m.tactile_hysteresis},
                       tactile_options(scene_.tactile), seed ^ 0x510e527fade682d1ULL);
   }
@@ -200,7 +205,7 @@ cv::Mat SimRobot::camera_image() {
   // The camera as it really is, where the flange really was `camera_latency` ago.
   const CellSnapshot cell = snapshot_ago(scene_.realism.camera_latency_s);
   const Eigen::Isometry3d X_TC = geometry::to_isometry(cell.flange) * cal.X_FlangeCamera * errors_.X_CameraBelievedTrue;
-  const cv::Mat image = camera_renderer_.render(cell, true_intrinsics_, X_TC);
+  const cv::Mat image = camera_renderer_.render(cell, true_intrinsics_, X_TC, camera_realism_);
   return distortion_.map_x.empty() ? image : apply_distortion_maps(image, distortion_);
 }
 

@@ -116,6 +116,8 @@ class SimRobot final : public robot::Robot {
   /// The true camera's intrinsics and, with distortion, its remap tables (made once).
   geometry::PinholeIntrinsics true_intrinsics_;
   DistortionMaps distortion_;
+  /// The realistic camera's shadows, table texture (made once), glass and end effector.
+  CameraRealism camera_realism_;
   std::string fault_;
 };
 

@@ -180,6 +180,39 @@ TEST(Realism, HandEyeErrorMovesTheImage) {
   EXPECT_NE(checksum(image(2)), checksum(image(0)));
 }
 
+TEST(Realism, CameraRealismDrawsShadowsTextureGlassAndTheEndEffector) {
+  // Each effect on its own changes the image of the cuboid (the glass, of the glass jar), seen
+  // from 130 mm above the table, 10 mm behind the object (the end effector's body is in view).
+  auto image = [](std::vector<std::pair<std::string, double>> overrides, const char* object = "glass_jar",
+                  double height_m = 0.13) {
+    Scene s = scene_with(RealismProfile::kIdeal, std::move(overrides));
+    set_object_type(s, 0, object);
+    SimRobot robot(s, 3);
+    const geometry::Pose2 p = robot.world().object_pose(0);
+    EXPECT_TRUE(robot.reset_end_effector({p.x_m - 0.01, p.y_m, height_m, 0.0}));
+    return robot.camera_image();
+  };
+  const cv::Mat plain = image({});
+  EXPECT_EQ(checksum(plain), checksum(image({{"shadow_pct", 0}, {"end_effector", 0}})));
+  const cv::Mat cuboid = image({}, "cuboid");
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"table_texture_pct", 10}, {"end_effector", 1}}) {
+    EXPECT_NE(checksum(image({{name, value}}, "cuboid")), checksum(cuboid)) << name;
+  }
+  EXPECT_NE(checksum(image({{"glass_transparency_pct", 70}})), checksum(plain));
+  EXPECT_EQ(checksum(image({{"glass_transparency_pct", 70}}, "cuboid")), checksum(cuboid));  // glass only
+  // Shadows darken the table; the see-through glass shows the (brighter) table through the jar.
+  // (From higher up: at 130 mm the cuboid's top edge hides its shadow.)
+  EXPECT_LT(cv::sum(image({{"shadow_pct", 50}}, "cuboid", 0.25))[0], cv::sum(image({}, "cuboid", 0.25))[0]);
+  EXPECT_GT(cv::sum(image({{"glass_transparency_pct", 70}}))[1], cv::sum(plain)[1]);
+  // The end effector is dark and at the image's edge: the border gets darker.
+  const cv::Mat drawn = image({{"end_effector", 1}});
+  const cv::Rect edge(0, 0, plain.cols, 8), right(plain.cols - 8, 0, 8, plain.rows);
+  EXPECT_LT(cv::sum(drawn(edge))[0] + cv::sum(drawn(right))[0], cv::sum(plain(edge))[0] + cv::sum(plain(right))[0]);
+  EXPECT_THROW(make_error_model(RealismProfile::kIdeal, {{"end_effector", 0.5}}), std::invalid_argument);
+  EXPECT_THROW(make_error_model(RealismProfile::kIdeal, {{"shadow_pct", 120}}), std::invalid_argument);
+}
+
 TEST(Realism, IntrinsicsAndDistortionAreRenderedIntoTheImage) {
   const cv::Mat base_image = SimRobot(scene_with(RealismProfile::kIdeal, {{"hand_eye_mm", 0}}), 3).camera_image();
   for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
