@@ -67,6 +67,14 @@ TEST(Catalogue, ErrorsNameFileLineAndField) {
                "3", "duplicate object 'a'");
   expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\">\n</Objects>", "", "malformed XML");
   expect_error("<Things/>", "1", "<Objects>");
+  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" material=\"wood\"/>\n</Objects>",
+               "2", "'material': expected 'opaque' or 'glass', got 'wood'");
+}
+
+TEST(Catalogue, TheGlassJarIsGlass) {
+  const Catalogue c = load_catalogue(source_path("sim/objects.xml"));
+  EXPECT_TRUE(c.find("glass_jar")->glass);
+  EXPECT_FALSE(c.find("can")->glass);
 }
 
 }  // namespace
