@@ -1,5 +1,5 @@
 #pragma once
-// The tactile image of robot.hpp's TactileCalibration convention: an N x N 8-bit depth map of
+// The tactile image of robot/calibration.hpp's TactileCalibration convention: an N x N 8-bit depth map of
 // how far object surfaces reach into the undeformed dome along -x_S, computed by casting one ray
 // per pixel along +x_S from behind the dome and intersecting the object solids exactly.
 #include <opencv2/core.hpp>

@@ -8,7 +8,7 @@
 namespace c2f::control {
 
 /// The object's centre in the table frame (m), assuming the sensor touches a flat face whose
-/// inward normal is at `contact_angle_rad` from x_S (robot/robot.hpp's alpha) and that the centre
+/// inward normal is at `contact_angle_rad` from x_S (robot/calibration.hpp's alpha) and that the centre
 /// lies `half_extent_m` (half the object's size across that face, from vision) behind the face
 /// along that normal. `contact_depth_m` is the indentation along x_S (the tactile convention).
 /// With a dome of radius R the face's nearest point to the dome centre is at distance

@@ -5,7 +5,7 @@
 
 namespace c2f::control {
 
-/// Corrections in the sensor frame S (robot/robot.hpp): `normal_m` along +x_S (positive =
+/// Corrections in the sensor frame S (robot/calibration.hpp): `normal_m` along +x_S (positive =
 /// press further in), `yaw_rad` about +z_S (positive = turn left).
 struct ServoCorrection {
   double normal_m = 0;

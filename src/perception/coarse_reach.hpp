@@ -12,7 +12,7 @@
 #include "geometry/pose.hpp"
 #include "perception/coarse_model.hpp"
 #include "perception/localisation.hpp"
-#include "robot/robot.hpp"
+#include "robot/calibration.hpp"
 
 namespace c2f::perception {
 

@@ -12,7 +12,7 @@
 #include "geometry/angles.hpp"
 #include "geometry/pose.hpp"
 #include "perception/segmentation.hpp"
-#include "robot/robot.hpp"
+#include "robot/calibration.hpp"
 
 namespace c2f::perception {
 

@@ -1,12 +1,12 @@
 #pragma once
 // Tactile contact pose ("PoseNet" in the paper) behind one interface, so a node can pick the
-// learned or the geometric estimator by name. Image and frame convention: robot/robot.hpp
+// learned or the geometric estimator by name. Image and frame convention: robot/calibration.hpp
 // (TactileCalibration).
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "robot/robot.hpp"
+#include "robot/calibration.hpp"
 
 namespace c2f::perception {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Test images drawn from first principles: a box's top face seen by the downward camera, and a
-// flat face pressed into the tactile dome (robot/robot.hpp convention).
+// flat face pressed into the tactile dome (robot/calibration.hpp convention).
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>

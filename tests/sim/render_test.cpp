@@ -141,7 +141,7 @@ TEST(TactileRenderer, FlatFaceGivesItsDepthAndAngle) {
       cv::fitLine(pts, line, cv::DIST_L2, 0, 0.01, 0.01);
       const double slope = line[1] / line[0];
       EXPECT_NEAR(rad_to_deg(std::atan(-slope)), alpha_deg, 1.0) << alpha_deg << " " << depth_mm;
-      // The deepest point sits at y_S = R sin(alpha) (robot.hpp): column grows toward -y_S.
+      // The deepest point sits at y_S = R sin(alpha) (robot/calibration.hpp): column grows toward -y_S.
       const double y_peak = R - (max_at.x + 0.5) * pitch;
       EXPECT_NEAR(y_peak, R * std::sin(alpha), 0.002) << alpha_deg;
     }

@@ -1,7 +1,7 @@
 #pragma once
 // The TacTip on the real cell: its camera, the preprocessing, and the real-to-sim model that
 // turns the real image into the simulated depth-image convention the contact-pose models
-// were trained on (robot.hpp, TactileCalibration).
+// were trained on (robot/calibration.hpp, TactileCalibration).
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
