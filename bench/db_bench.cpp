@@ -9,13 +9,11 @@
 
 #include <filesystem>
 
-#include "db/database.hpp"
-#include "db/trial_logger.hpp"
-#ifdef C2F_DB_HAS_BT
 #include "bt/factory.hpp"
 #include "bt/tree.hpp"
 #include "db/bt_observer.hpp"
-#endif
+#include "db/database.hpp"
+#include "db/trial_logger.hpp"
 
 namespace {
 
@@ -98,7 +96,6 @@ void BM_InsertSamples(benchmark::State& state) {
 }
 BENCHMARK(BM_InsertSamples)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-#ifdef C2F_DB_HAS_BT
 // The logger's share of a trial's time in the worst case: a tree of Scripted leaves (no robot,
 // no physics: ticking costs almost nothing), run to completion with and without the database
 // observer. The difference of the two times is the logging cost of a trial of
@@ -145,6 +142,5 @@ void BM_TreeTrial(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TreeTrial)->ArgName("with_db")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-#endif
 
 }  // namespace

@@ -17,15 +17,11 @@ add_library(c2f_db
   plot_trial.cpp
   timeline.cpp
   merge.cpp
-  btlog_export.cpp)
-target_include_directories(c2f_db PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(c2f_db PUBLIC SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc
-  opencv_imgcodecs PRIVATE fmt::fmt)
-
-# The adapter from the engine's observer to the logger, once the engine exists (db → bt).
-if(TARGET c2f_bt AND EXISTS ${PROJECT_SOURCE_DIR}/src/bt/transition.hpp)
-  target_sources(c2f_db PRIVATE bt_observer.cpp)
-  target_link_libraries(c2f_db PUBLIC c2f_bt)
-  target_compile_definitions(c2f_db PUBLIC C2F_DB_HAS_BT=1)
-endif()
+  btlog_export.cpp
+  bt_observer.cpp)
+c2f_public_headers(c2f_db db)
+target_include_directories(c2f_db PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# c2f_bt: bt_observer.cpp, the adapter from the engine's observer to the logger (db → bt).
+target_link_libraries(c2f_db PUBLIC c2f_bt SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  opencv_imgcodecs PRIVATE fmt::fmt c2f_warnings)
 target_compile_definitions(c2f_db PRIVATE C2F_DB_VERSION="${PROJECT_VERSION}")

@@ -9,5 +9,7 @@ add_library(c2f_bt
   actions/set_blackboard_node.cpp actions/script_nodes.cpp actions/scripted_node.cpp
   actions/was_entry_updated_node.cpp controls/switch_node.cpp controls/try_catch_node.cpp
   decorators/entry_updated_decorator.cpp decorators/precondition_node.cpp)
-target_include_directories(c2f_bt PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(c2f_bt PUBLIC c2f_bt_script PRIVATE tinyxml2::tinyxml2 fmt::fmt)
+# bt/script/ is c2f_bt_script's: c2f_bt shows its own headers and folders.
+file(GLOB c2f_bt_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS *.hpp)
+c2f_public_headers(c2f_bt bt ${c2f_bt_headers} actions controls decorators)
+target_link_libraries(c2f_bt PUBLIC c2f_bt_script PRIVATE tinyxml2::tinyxml2 fmt::fmt c2f_warnings)

@@ -1,3 +1,4 @@
+# Control as pure functions (docs/design.md §7): PID, tactile servo, alignment, push planning.
 add_library(c2f_control
   pid.cpp
   tactile_servo.cpp
@@ -8,5 +9,5 @@ add_library(c2f_control
   push_face.cpp
   footprint.cpp
   sensor_twist.cpp)
-target_include_directories(c2f_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(c2f_control PUBLIC c2f_geometry PRIVATE fmt::fmt)
+c2f_public_headers(c2f_control control)
+target_link_libraries(c2f_control PUBLIC c2f_geometry PRIVATE fmt::fmt c2f_warnings)

@@ -4,12 +4,14 @@
 #                     and the picture of a tree (`c2f tree`).
 #   c2f_groot_server  Groot2's monitoring protocol over ZeroMQ (`c2f run --groot`).
 add_library(c2f_groot protocol.cpp tree_xml.cpp btlog.cpp blackboard_json.cpp tree_layout.cpp tree_picture.cpp)
-target_include_directories(c2f_groot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+c2f_public_headers(c2f_groot groot protocol.hpp tree_xml.hpp btlog.hpp blackboard_json.hpp tree_layout.hpp
+                   tree_picture.hpp)
 target_link_libraries(c2f_groot PUBLIC c2f_bt nlohmann_json::nlohmann_json opencv_core
-  PRIVATE tinyxml2::tinyxml2 fmt::fmt opencv_imgproc opencv_imgcodecs)
+  PRIVATE tinyxml2::tinyxml2 fmt::fmt opencv_imgproc opencv_imgcodecs c2f_warnings)
 
 pkg_check_modules(ZMQ REQUIRED IMPORTED_TARGET GLOBAL libzmq)
 find_path(CPPZMQ_INCLUDE_DIR zmq.hpp REQUIRED)  # cppzmq-dev: header only
 add_library(c2f_groot_server status_board.cpp server.cpp)
-target_include_directories(c2f_groot_server PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CPPZMQ_INCLUDE_DIR})
-target_link_libraries(c2f_groot_server PUBLIC c2f_groot PRIVATE PkgConfig::ZMQ fmt::fmt)
+c2f_public_headers(c2f_groot_server groot status_board.hpp server.hpp)
+target_include_directories(c2f_groot_server PRIVATE ${CPPZMQ_INCLUDE_DIR})
+target_link_libraries(c2f_groot_server PUBLIC c2f_groot PRIVATE PkgConfig::ZMQ fmt::fmt c2f_warnings)

@@ -1,7 +1,13 @@
+# The calibration of the cell's camera and tactile sensor (header only), for the estimators that
+# need it without the Robot interface.
+add_library(c2f_robot_calibration INTERFACE)
+c2f_public_headers(c2f_robot_calibration robot calibration.hpp)
+target_link_libraries(c2f_robot_calibration INTERFACE c2f_geometry Eigen3::Eigen)
+
 # The Robot interface (header only): what skills see of any backend.
 add_library(c2f_robot INTERFACE)
-target_include_directories(c2f_robot INTERFACE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(c2f_robot INTERFACE c2f_geometry opencv_core)
+c2f_public_headers(c2f_robot robot robot.hpp)
+target_link_libraries(c2f_robot INTERFACE c2f_robot_calibration c2f_geometry opencv_core)
 
 # Cameras of the real cell: VideoCapture sources, calibration files, TacTip preprocessing and
 # the real-to-sim dnn model, the ArUco ground-truth tracker.
@@ -16,8 +22,9 @@ add_library(c2f_robot_camera STATIC
   camera/tactip_sensor.cpp
   camera/aruco_tracker.cpp
 )
+c2f_public_headers(c2f_robot_camera robot camera)
 target_link_libraries(c2f_robot_camera PUBLIC c2f_robot c2f_geometry opencv_core opencv_imgproc opencv_videoio
-  opencv_calib3d opencv_dnn opencv_aruco Eigen3::Eigen PRIVATE fmt::fmt)
+  opencv_calib3d opencv_dnn opencv_aruco Eigen3::Eigen PRIVATE fmt::fmt c2f_warnings)
 
 # The Dobot MG400 backend over TCP/IP (POSIX sockets, no extra dependency).
 find_package(Threads REQUIRED)
@@ -48,5 +55,6 @@ add_library(c2f_mg400 STATIC
   mg400/safety.cpp
   mg400/mg400_robot.cpp
 )
+c2f_public_headers(c2f_mg400 robot mg400)
 target_link_libraries(c2f_mg400 PUBLIC c2f_robot c2f_robot_camera c2f_geometry Threads::Threads PRIVATE fmt::fmt
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json c2f_warnings)

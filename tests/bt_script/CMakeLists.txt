@@ -1,3 +1,3 @@
 add_executable(bt_script_test script_test.cpp script_error_test.cpp)
-target_link_libraries(bt_script_test PRIVATE c2f_bt_script GTest::gtest_main)
+target_link_libraries(bt_script_test PRIVATE c2f_bt_script GTest::gtest_main c2f_warnings)
 gtest_discover_tests(bt_script_test)

@@ -8,5 +8,5 @@ add_executable(control_test
   push_face_test.cpp
   footprint_test.cpp
   sensor_twist_test.cpp)
-target_link_libraries(control_test PRIVATE c2f_control GTest::gtest_main)
+target_link_libraries(control_test PRIVATE c2f_control GTest::gtest_main c2f_warnings)
 gtest_discover_tests(control_test)

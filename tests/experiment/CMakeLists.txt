@@ -1,16 +1,18 @@
-# The experiment harness (helper H): its pure parts linked from source, and the command end to end.
+# The experiment harness: its pure parts linked from source, and the command end to end.
 set(experiment_src ${PROJECT_SOURCE_DIR}/src/app/experiment)
 add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp
   ${experiment_src}/shard.cpp ${experiment_src}/slurm_sweep.cpp ${experiment_src}/trial_plan.cpp
   ${experiment_src}/paper_reference.cpp ${experiment_src}/port_overrides.cpp
   ${experiment_src}/parallel_runner.cpp ${experiment_src}/worker_process.cpp ${experiment_src}/outcome_wire.cpp)
-target_include_directories(experiment_plan_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(experiment_plan_test PRIVATE c2f_nodes c2f_sim c2f_db tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main)
+# The app's headers ("app/experiment/..."), until the harness is a library of its own to link.
+target_include_directories(experiment_plan_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(experiment_plan_test PRIVATE c2f_nodes c2f_sim c2f_db tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main
+  c2f_warnings)
 gtest_discover_tests(experiment_plan_test)
 
 add_executable(experiment_cli_test cli_test.cpp)
 target_compile_definitions(experiment_cli_test PRIVATE C2F_BINARY="$<TARGET_FILE:c2f>")
-target_link_libraries(experiment_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(experiment_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main c2f_warnings)
 add_dependencies(experiment_cli_test c2f)
 gtest_discover_tests(experiment_cli_test PROPERTIES TIMEOUT 600)
 

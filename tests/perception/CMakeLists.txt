@@ -11,6 +11,6 @@ add_executable(perception_test
   realism_coarse_test.cpp)
 # c2f_sim only to render the catalogue's objects with the simulator's camera (the perception
 # library itself does not depend on the simulator).
-target_link_libraries(perception_test PRIVATE c2f_perception c2f_sim GTest::gtest_main)
+target_link_libraries(perception_test PRIVATE c2f_perception c2f_sim GTest::gtest_main c2f_warnings)
 target_compile_definitions(perception_test PRIVATE C2F_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(perception_test)
