@@ -231,6 +231,21 @@ void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, c
       try {
         scope.blackboard->declare(key, info.type);
       } catch (const BlackboardError& err) {
+        // A literal a SubTree element wrote that this port cannot parse: reported where it was written.
+        const auto origin = previous ? literal_origins_.find(previous.get()) : literal_origins_.end();
+        const auto* literal = previous ? std::any_cast<std::string>(&previous->value) : nullptr;
+        if (origin != literal_origins_.end() && literal != nullptr && previous->info.is_any()) {
+          std::string why = err.what();
+          try {
+            (void)info.type.parse(*literal, enums);
+          } catch (const std::exception& parse_error) {
+            why = parse_error.what();
+          }
+          throw LoadError(origin->second.file, origin->second.line,
+                          fmt::format("{}: bad value '{}' for {} port '{}' ({}) at {}:{}: {}", origin->second.label,
+                                      *literal, label, port, info.type.name(&enums), scope.file->display_name,
+                                      e->GetLineNum(), why));
+        }
         fail(scope, e, fmt::format("{} port '{}': type clash on blackboard key '{}': the port is {}, but the entry is "
                                    "already {} ({})",
                                    label, port, key, info.type.name(&enums), previous_type, err.what()));
@@ -363,6 +378,8 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
       child_bb->add_remapping(port, key == "=" ? port : key);
     } else {
       child_bb->set_from_string(port, text);  // autoremap still off: stays local
+      literal_origins_[child_bb->get_entry(port).get()] = {scope.file->display_name, e->GetLineNum(),
+                                                           fmt::format("{} port '{}'", label, port)};
     }
   }
   child_bb->enable_autoremap(autoremap);

@@ -1,5 +1,6 @@
 #pragma once
 // Instantiates the main tree of an XmlDocumentSet with a Factory's types (internal to c2f_bt).
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,17 @@ class TreeBuilder {
   TreeNode* add_node(std::unique_ptr<TreeNode> node);
   [[noreturn]] void fail(const Scope& scope, const tinyxml2::XMLElement* element, const std::string& message) const;
 
+  /// Where a SubTree element wrote a literal into its subtree's blackboard, so that a port inside
+  /// that cannot take the value is reported at the line the value was written on.
+  struct LiteralOrigin {
+    std::string file;
+    int line = 0;
+    std::string label;  ///< "SubTree 'S' port 'speed'"
+  };
+
   const Factory& factory_;
   const XmlDocumentSet& documents_;
+  std::map<const Blackboard::Entry*, LiteralOrigin> literal_origins_;
   Tree* tree_ = nullptr;
 };
 

@@ -146,6 +146,21 @@ TEST_F(LoaderTest, TypeClashAcrossSubTreeRemapping) {
                4, "type clash");
 }
 
+TEST_F(LoaderTest, MalformedSubTreePortValueNamesTheSubTreeLine) {
+  // The value is written on the SubTree element (line 3); the port that cannot take it is two
+  // levels down (line 7). The error points at where the value was written.
+  expect_error("sub_value.xml",
+               "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\">\n"
+               "<BehaviorTree ID=\"T\">\n"
+               "<SubTree ID=\"S\" speed=\"abc\"/>\n"
+               "</BehaviorTree>\n"
+               "<BehaviorTree ID=\"S\"><SubTree ID=\"U\" cycles=\"{speed}\"/></BehaviorTree>\n"
+               "<BehaviorTree ID=\"U\">\n"
+               "<Repeat num_cycles=\"{cycles}\"><AlwaysSuccess/></Repeat>\n"
+               "</BehaviorTree>\n</root>",
+               3, "SubTree 'S' port 'speed': bad value 'abc' for node 'Repeat' port 'num_cycles' (int)");
+}
+
 TEST_F(LoaderTest, UnknownSubtree) {
   expect_error("s.xml", doc("<Sequence>\n<SubTree ID=\"Nope\"/>\n</Sequence>"), 4, "unknown subtree 'Nope'");
 }
