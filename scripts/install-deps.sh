@@ -29,6 +29,7 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev    # benchmarks
   libxml2-utils       # xmllint: the test that every shipped XML file is well-formed
+  clang-format        # scripts/check-format.sh: the CI check of the C++ formatting (.clang-format)
 )
 if [ "$with_slurm" -eq 1 ]; then
   packages+=(slurm-wlm munge)  # --slurm: scripts/slurm-local.sh, the Slurm acceptance test
