@@ -38,6 +38,7 @@ set(C2F_DATA_DIR_INSTALL "${CMAKE_INSTALL_PREFIX}/share/c2f")
 
 # Modules, in dependency order (docs/design.md §2).
 add_subdirectory(src/geometry)
+add_subdirectory(src/stats)
 add_subdirectory(src/bt)
 add_subdirectory(src/groot)
 add_subdirectory(src/robot)
@@ -46,6 +47,7 @@ add_subdirectory(src/perception)
 add_subdirectory(src/control)
 add_subdirectory(nodes)
 add_subdirectory(db)
+add_subdirectory(src/viz)
 add_subdirectory(src/app)
 
 if(C2F_BUILD_TESTS)

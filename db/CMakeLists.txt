@@ -10,18 +10,16 @@ add_library(c2f_db
   migrations.cpp
   trial_logger.cpp
   queries.cpp
-  stats.cpp
   tables.cpp
   export.cpp
   json.cpp
-  plot_trial.cpp
-  timeline.cpp
   merge.cpp
   btlog_export.cpp
   bt_observer.cpp)
 c2f_public_headers(c2f_db db)
 target_include_directories(c2f_db PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # c2f_bt: bt_observer.cpp, the adapter from the engine's observer to the logger (db → bt).
-target_link_libraries(c2f_db PUBLIC c2f_bt SQLite::SQLite3 nlohmann_json::nlohmann_json opencv_core opencv_imgproc
-  opencv_imgcodecs PRIVATE fmt::fmt c2f_warnings)
+# c2f_stats: the paper tables' statistics (tables.hpp).
+target_link_libraries(c2f_db PUBLIC c2f_bt c2f_stats SQLite::SQLite3 nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt c2f_warnings)
 target_compile_definitions(c2f_db PRIVATE C2F_DB_VERSION="${PROJECT_VERSION}")

@@ -6,6 +6,13 @@
 #include <map>
 
 namespace c2f::db {
+
+using stats::display_decimals;
+using stats::mean_std;
+using stats::MeanStd;
+using stats::welch_t_test;
+using stats::WelchResult;
+
 namespace {
 
 struct ErrorColumns {

@@ -11,36 +11,36 @@
 #include <vector>
 
 #include "db/database.hpp"
-#include "db/stats.hpp"
+#include "stats/stats.hpp"
 
 namespace c2f::db {
 
 /// Absolute errors of one object's coarse localisations.
 struct Table2Row {
   std::string object;
-  MeanStd x_mm, y_mm;
-  std::optional<MeanStd> theta_deg;  ///< nullopt: orientation not defined (N/A)
+  stats::MeanStd x_mm, y_mm;
+  std::optional<stats::MeanStd> theta_deg;  ///< nullopt: orientation not defined (N/A)
 };
 
 /// Absolute final errors of one method on one object.
 struct MethodErrors {
-  MeanStd x_mm, y_mm;
-  std::optional<MeanStd> theta_deg;  ///< nullopt: no trial had a defined θ error (N/A)
+  stats::MeanStd x_mm, y_mm;
+  std::optional<stats::MeanStd> theta_deg;  ///< nullopt: no trial had a defined θ error (N/A)
 };
 
 struct Table3Row {
   std::string object;
   std::optional<MethodErrors> single, multi;
   /// Welch's t-test single vs multi (a = single, b = multi). nullopt when undefined.
-  std::optional<WelchResult> x_test, y_test;
+  std::optional<stats::WelchResult> x_test, y_test;
 };
 
 /// Objects in order of their first trial. `run_id` restricts to one run.
 std::vector<Table2Row> table2_summary(Database& database, std::optional<std::int64_t> run_id = std::nullopt);
 std::vector<Table3Row> table3_summary(Database& database, std::optional<std::int64_t> run_id = std::nullopt);
 
-/// "1.3 ± 0.9", "0.025 ± 0.013": at the precision the data has (display_decimals in stats.hpp).
-std::string format_mean_std(const MeanStd& value);
+/// "1.3 ± 0.9", "0.025 ± 0.013": at the precision the data has (stats::display_decimals).
+std::string format_mean_std(const stats::MeanStd& value);
 /// "0.0007" with four decimals, "< 0.0001" below that, "N/A" when absent.
 std::string format_p_value(std::optional<double> p);
 
@@ -53,7 +53,7 @@ std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<
 std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference = nullptr,
                           std::string_view reference_label = "paper", bool one_sided = false);
 
-nlohmann::json to_json(const MeanStd& value);
+nlohmann::json to_json(const stats::MeanStd& value);
 nlohmann::json to_json(const Table2Row& row);
 nlohmann::json to_json(const Table3Row& row);
 

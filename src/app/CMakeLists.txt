@@ -21,6 +21,7 @@ target_compile_definitions(c2f PRIVATE C2F_VERSION="${PROJECT_VERSION}")
 target_link_libraries(c2f PRIVATE
   c2f_bt
   c2f_db
+  c2f_viz
   CLI11::CLI11
   fmt::fmt
   nlohmann_json::nlohmann_json

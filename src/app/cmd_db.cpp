@@ -14,10 +14,10 @@
 #include "db/export.hpp"
 #include "db/json.hpp"
 #include "db/merge.hpp"
-#include "db/plot_trial.hpp"
+#include "viz/plot_trial.hpp"
 #include "db/queries.hpp"
 #include "db/tables.hpp"
-#include "db/timeline.hpp"
+#include "viz/timeline.hpp"
 
 namespace c2f::app {
 namespace {
@@ -196,7 +196,7 @@ void export_rows(db::Database& database, const DbOptions& options) {
 }
 
 void picture(const char* kind, const DbOptions& options, const cv::Mat& image) {
-  db::write_image(image, options.output);
+  viz::write_image(image, options.output);
   if (options.json) {
     print_json({{"picture", kind}, {"output", options.output}, {"width_px", image.cols}, {"height_px", image.rows}});
   } else {
@@ -206,7 +206,7 @@ void picture(const char* kind, const DbOptions& options, const cv::Mat& image) {
 
 /// -o's check: a .png/.jpg path in an existing directory, refused before the database is opened.
 CLI::Validator image_path() {
-  return CLI::Validator([](std::string& path) { return db::image_path_problem(path); }, "IMAGE");
+  return CLI::Validator([](std::string& path) { return viz::image_path_problem(path); }, "IMAGE");
 }
 
 using Action = void (*)(db::Database&, const DbOptions&);
@@ -308,7 +308,7 @@ void add_db_command(CLI::App& app, CommandContext& context) {
   CLI::App* plot_cmd = add_query(*db_cmd, context, options, "plot", "Picture of a trial: object, sensor path by stage",
                                  [](db::Database& database, const DbOptions& o) {
                                    const db::TrialRow trial = db::get_trial(database, o.trial_id);
-                                   picture("plot", o, db::render_trial(trial, db::trial_samples(database, trial.id),
+                                   picture("plot", o, viz::render_trial(trial, db::trial_samples(database, trial.id),
                                                                        o.size_px, db::trial_objects(database, trial.id)));
                                  });
   plot_cmd->add_option("trial", options->trial_id, "Trial id")->required();
@@ -318,7 +318,7 @@ void add_db_command(CLI::App& app, CommandContext& context) {
   CLI::App* grid_cmd = add_query(*db_cmd, context, options, "grid", "Trial pictures of a run: objects × positions",
                                  [](db::Database& database, const DbOptions& o) {
                                    picture("grid", o,
-                                           db::render_grid(database, *o.run_id, o.method, o.cell_px));
+                                           viz::render_grid(database, *o.run_id, o.method, o.cell_px));
                                  });
   grid_cmd->add_option("--run", options->run_id, "The run")->required();
   grid_cmd->add_option("--method", options->method, "Only this method (default: multi if present)");
@@ -329,9 +329,9 @@ void add_db_command(CLI::App& app, CommandContext& context) {
       *db_cmd, context, options, "timeline", "Node states of a trial over time",
       [](db::Database& database, const DbOptions& o) {
         const db::TrialRow trial = db::get_trial(database, o.trial_id);
-        const auto [title, detail] = db::trial_title(trial);
+        const auto [title, detail] = viz::trial_title(trial);
         picture("timeline", o,
-                db::render_timeline(db::trial_transitions(database, trial.id), trial.result.sim_time_s, o.width_px,
+                viz::render_timeline(db::trial_transitions(database, trial.id), trial.result.sim_time_s, o.width_px,
                                     title, detail));
       });
   timeline_cmd->add_option("trial", options->trial_id, "Trial id")->required();

@@ -26,7 +26,7 @@
 #include "bt/load_error.hpp"
 #include "db/bt_observer.hpp"
 #include "db/database.hpp"
-#include "db/plot_trial.hpp"
+#include "viz/plot_trial.hpp"
 #include "db/trial_logger.hpp"
 #include "geometry/units.hpp"
 #include "nodes/pose_ports.hpp"
@@ -213,7 +213,7 @@ nlohmann::ordered_json opt_json(const std::optional<double>& v, double scale) {
 }  // namespace
 
 CLI::Validator picture_path() {
-  return CLI::Validator([](std::string& path) { return db::image_path_problem(path); }, "PNG");
+  return CLI::Validator([](std::string& path) { return viz::image_path_problem(path); }, "PNG");
 }
 
 CLI::Validator video_path() {

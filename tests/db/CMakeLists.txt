@@ -1,12 +1,10 @@
 # cmd_db.cpp's `export TRIAL --btlog` rebuilds the trial's tree with every node type (app/trial_tree.cpp).
 set(C2F_DB_BTLOG_SOURCES ${PROJECT_SOURCE_DIR}/src/app/trial_tree.cpp ${PROJECT_SOURCE_DIR}/src/app/node_factory.cpp)
-set(C2F_DB_BTLOG_LIBRARIES c2f_groot c2f_nodes)
+set(C2F_DB_BTLOG_LIBRARIES c2f_groot c2f_nodes c2f_viz)
 add_executable(db_test
-  stats_test.cpp
   database_test.cpp
   logger_test.cpp
   queries_test.cpp
-  pictures_test.cpp
   reliability_test.cpp
   cli_test.cpp
   merge_test.cpp

@@ -130,9 +130,9 @@ TEST_F(Queries, Table3MeanStdAndWelch) {
   std::vector<Table3Row> paper(1);
   paper[0].object = "cuboid";
   paper[0].single = MethodErrors{{30, 6.0, 3.1}, {30, 5.3, 3.1}, std::nullopt};
-  paper[0].multi = MethodErrors{{30, 3.6, 1.6}, {30, 2.3, 1.1}, MeanStd{30, 1.5, 0.9}};
-  paper[0].x_test = WelchResult{0, 0, 0.0007, 0};
-  paper[0].y_test = WelchResult{0, 0, 0.00001, 0};
+  paper[0].multi = MethodErrors{{30, 3.6, 1.6}, {30, 2.3, 1.1}, stats::MeanStd{30, 1.5, 0.9}};
+  paper[0].x_test = stats::WelchResult{0, 0, 0.0007, 0};
+  paper[0].y_test = stats::WelchResult{0, 0, 0.00001, 0};
   const std::string compared = format_table3(rows, &paper);
   EXPECT_NE(compared.find("  paper  30/30    6.0 ± 3.1     3.6 ± 1.6    0.0007   5.3 ± 3.1     2.3 ± 1.1    < 0.0001"),
             std::string::npos)

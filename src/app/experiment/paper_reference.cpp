@@ -14,7 +14,7 @@ constexpr int kTable3Trials = 30;
 /// How "< 0.0001" is stored.
 constexpr double kBelowSmallestP = 0.00005;
 
-db::MeanStd ms(int n, double mean, double std) { return {n, mean, std}; }
+stats::MeanStd ms(int n, double mean, double std) { return {n, mean, std}; }
 
 struct Table2Paper {
   const char* object;
@@ -51,8 +51,8 @@ const Table3Paper kTable3[] = {
     {"glass_jar", false, {5.1, 2.7}, {3.5, 1.4}, 0.0074, {6.0, 2.2}, {2.0, 1.2}, kBelowSmallestP, std::pair{1.6, 1.0}},
 };
 
-db::WelchResult paper_p(double p) {
-  db::WelchResult w;
+stats::WelchResult paper_p(double p) {
+  stats::WelchResult w;
   w.p_two_sided = p;
   w.p_a_greater = p;
   return w;

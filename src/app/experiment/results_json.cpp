@@ -8,13 +8,13 @@
 namespace c2f::app::experiment {
 namespace {
 
-nlohmann::ordered_json pair(const db::MeanStd& v) { return nlohmann::ordered_json::array({v.mean, v.std}); }
+nlohmann::ordered_json pair(const stats::MeanStd& v) { return nlohmann::ordered_json::array({v.mean, v.std}); }
 
-nlohmann::ordered_json optional_pair(const std::optional<db::MeanStd>& v) {
+nlohmann::ordered_json optional_pair(const std::optional<stats::MeanStd>& v) {
   return v ? pair(*v) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json p_value(const std::optional<db::WelchResult>& test, bool one_sided) {
+nlohmann::ordered_json p_value(const std::optional<stats::WelchResult>& test, bool one_sided) {
   if (!test) return nullptr;
   return one_sided ? test->p_a_greater : test->p_two_sided;
 }

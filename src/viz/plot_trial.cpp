@@ -1,4 +1,4 @@
-#include "db/plot_trial.hpp"
+#include "viz/plot_trial.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,18 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
-namespace c2f::db {
+namespace c2f::viz {
+
+using db::Database;
+using db::DbError;
+using db::ObjectResult;
+using db::PlanarPoseMm;
+using db::Sample;
+using db::TrialFilter;
+using db::TrialResult;
+using db::TrialRow;
+using db::TrialStatus;
+
 namespace {
 
 using Outline = std::vector<std::pair<double, double>>;
@@ -406,4 +417,4 @@ void write_image(const cv::Mat& image, const std::string& path) {
   if (!written) throw DbError(fmt::format("{}: cannot write the picture (bad extension or directory?)", path));
 }
 
-}  // namespace c2f::db
+}  // namespace c2f::viz

@@ -1,11 +1,11 @@
-#include "db/stats.hpp"
+#include "stats/stats.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace c2f::db {
+namespace c2f::stats {
 namespace {
 
 /// Continued fraction for I_x(a, b) by the modified Lentz method (Numerical Recipes §6.4,
@@ -108,4 +108,4 @@ std::optional<WelchResult> welch_t_test(std::span<const double> a, std::span<con
   return welch_t_test(mean_std(a), mean_std(b));
 }
 
-}  // namespace c2f::db
+}  // namespace c2f::stats

@@ -1,4 +1,4 @@
-#include "db/timeline.hpp"
+#include "viz/timeline.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,10 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-namespace c2f::db {
+namespace c2f::viz {
+
+using db::TransitionRow;
+
 namespace {
 
 const cv::Scalar kWhite(255, 255, 255);
@@ -137,4 +140,4 @@ cv::Mat render_timeline(const std::vector<TransitionRow>& transitions, double en
   return image;
 }
 
-}  // namespace c2f::db
+}  // namespace c2f::viz

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <vector>
 
-#include "db/stats.hpp"
+#include "stats/stats.hpp"
 
-namespace c2f::db {
+namespace c2f::stats {
 namespace {
 
 TEST(Stats, MeanAndSampleStd) {
@@ -104,4 +104,4 @@ TEST(Stats, WelchUndefinedCases) {
 }
 
 }  // namespace
-}  // namespace c2f::db
+}  // namespace c2f::stats

@@ -3,7 +3,7 @@
 #include <optional>
 #include <span>
 
-namespace c2f::db {
+namespace c2f::stats {
 
 /// Count, mean and sample standard deviation (n − 1 denominator; 0 when n < 2).
 struct MeanStd {
@@ -36,4 +36,4 @@ double regularized_incomplete_beta(double x, double a, double b);
 /// Two-sided tail P(|T| ≥ |t|) of Student's t with `dof` > 0 degrees of freedom.
 double student_t_two_sided_p(double t, double dof);
 
-}  // namespace c2f::db
+}  // namespace c2f::stats

@@ -4,14 +4,20 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "db/plot_trial.hpp"
-#include "db/timeline.hpp"
+#include "viz/plot_trial.hpp"
+#include "viz/timeline.hpp"
 #include "example_db.hpp"
 
-namespace c2f::db {
+namespace c2f::viz {
 namespace {
 
-using testing::ScratchDir;
+using db::Database;
+using db::DbError;
+using db::OpenMode;
+using db::Sample;
+using db::TransitionRow;
+using db::TrialRow;
+using db::testing::ScratchDir;
 
 /// Pixels of `image` within ±`tolerance` of `colour` in every channel.
 int count_colour(const cv::Mat& image, const cv::Scalar& colour, double tolerance = 0.0) {
@@ -39,7 +45,7 @@ class Pictures : public ::testing::Test {
  protected:
   void SetUp() override {
     auto writer = Database::open(dir_.file("trials.db"), OpenMode::kReadWrite);
-    run_id_ = testing::write_example_run(writer);
+    run_id_ = db::testing::write_example_run(writer);
   }
   ScratchDir dir_;
   std::int64_t run_id_ = 0;
@@ -95,4 +101,4 @@ TEST_F(Pictures, WriteImage) {
 }
 
 }  // namespace
-}  // namespace c2f::db
+}  // namespace c2f::viz
