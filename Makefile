@@ -33,7 +33,7 @@ bench: build
 # suites (the `c2f db` commands included: tests/app) run in the Release pass only, to keep CI on
 # a 2-core machine well under 30 minutes.
 ASAN_TESTS ?= tests/bt/bt_test tests/bt_script/bt_script_test tests/geometry/geometry_test \
-	tests/control/control_test tests/db/db_test
+	tests/control/control_test tests/db/db_test tests/stats/stats_test tests/viz/viz_test
 
 asan: deps
 	cmake --preset asan $(CMAKE_ARGS)

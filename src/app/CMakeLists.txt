@@ -19,15 +19,15 @@ add_library(c2f_app STATIC
   trial_tree.cpp nodes_markdown.cpp
 )
 add_subdirectory(experiment)  # `c2f experiment`
-target_include_directories(c2f_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+c2f_public_headers(c2f_app app)
 target_compile_definitions(c2f_app PRIVATE C2F_VERSION="${PROJECT_VERSION}"
                                            C2F_DATA_DIR_BUILD="${C2F_DATA_DIR_BUILD}"
                                            C2F_DATA_DIR_INSTALL="${C2F_DATA_DIR_INSTALL}")
 find_package(Threads REQUIRED)
 target_link_libraries(c2f_app
   PUBLIC c2f_bt c2f_db c2f_nodes c2f_sim c2f_mg400 c2f_perception CLI11::CLI11
-  PRIVATE c2f_groot_server c2f_groot fmt::fmt nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads)
+  PRIVATE c2f_groot_server c2f_groot c2f_viz c2f_warnings fmt::fmt nlohmann_json::nlohmann_json tinyxml2::tinyxml2 Threads::Threads)
 
 add_executable(c2f main.cpp)
 set_target_properties(c2f PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(c2f PRIVATE c2f_app)
+target_link_libraries(c2f PRIVATE c2f_app c2f_warnings)

@@ -23,7 +23,7 @@
 #include "app/trial_metrics.hpp"
 #include "app/trial_reason.hpp"
 #include "app/trial_session.hpp"
-#include "db/plot_trial.hpp"
+#include "viz/plot_trial.hpp"
 #include "geometry/units.hpp"
 #include "sim/input_error.hpp"
 #include "sim/overview_renderer.hpp"
@@ -152,7 +152,7 @@ void log_sim_result(RunLog& log, const SimTrialReport& report, const sim::SimRob
 }  // namespace
 
 CLI::Validator picture_path() {
-  return CLI::Validator([](std::string& path) { return db::image_path_problem(path); }, "PNG");
+  return CLI::Validator([](std::string& path) { return viz::image_path_problem(path); }, "PNG");
 }
 
 CLI::Validator video_path() {

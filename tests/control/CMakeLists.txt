@@ -9,5 +9,5 @@ add_executable(control_test
   footprint_test.cpp
   sensor_twist_test.cpp
   depth_limiter_test.cpp)
-target_link_libraries(control_test PRIVATE c2f_control GTest::gtest_main)
+target_link_libraries(control_test PRIVATE c2f_control GTest::gtest_main c2f_warnings)
 gtest_discover_tests(control_test)

@@ -130,9 +130,9 @@ TEST_F(Queries, Table3MeanStdAndWelch) {
   std::vector<Table3Row> paper(1);
   paper[0].object = "cuboid";
   paper[0].single = MethodErrors{{30, 6.0, 3.1}, {30, 5.3, 3.1}, std::nullopt};
-  paper[0].multi = MethodErrors{{30, 3.6, 1.6}, {30, 2.3, 1.1}, MeanStd{30, 1.5, 0.9}};
-  paper[0].x_test = WelchResult{0, 0, 0.0007, 0};
-  paper[0].y_test = WelchResult{0, 0, 0.00001, 0};
+  paper[0].multi = MethodErrors{{30, 3.6, 1.6}, {30, 2.3, 1.1}, stats::MeanStd{30, 1.5, 0.9}};
+  paper[0].x_test = stats::WelchResult{0, 0, 0.0007, 0};
+  paper[0].y_test = stats::WelchResult{0, 0, 0.00001, 0};
   const std::string compared = format_table3(rows, &paper);
   EXPECT_NE(compared.find("  paper  30/30    6.0 ± 3.1     3.6 ± 1.6    0.0007   5.3 ± 3.1     2.3 ± 1.1    < 0.0001"),
             std::string::npos)
@@ -146,12 +146,12 @@ TEST(Table3Format, TheVisionOnlyColumnAndItsPValueWhenARowHasIt) {
   std::vector<Table3Row> rows(1);
   rows[0].object = "cuboid";
   rows[0].single = MethodErrors{{30, 6.0, 3.0}, {30, 5.0, 3.0}, std::nullopt};
-  rows[0].vision = MethodErrors{{30, 2.5, 1.5}, {30, 2.0, 1.5}, MeanStd{30, 20.0, 10.0}};
-  rows[0].multi = MethodErrors{{30, 1.0, 0.5}, {30, 1.5, 0.5}, MeanStd{30, 1.0, 0.5}};
-  rows[0].x_test = WelchResult{0, 0, 0.00001, 0};
-  rows[0].y_test = WelchResult{0, 0, 0.0002, 0};
-  rows[0].vision_x_test = WelchResult{0, 0, 0.0123, 0};
-  rows[0].vision_y_test = WelchResult{0, 0, 0.0456, 0};
+  rows[0].vision = MethodErrors{{30, 2.5, 1.5}, {30, 2.0, 1.5}, stats::MeanStd{30, 20.0, 10.0}};
+  rows[0].multi = MethodErrors{{30, 1.0, 0.5}, {30, 1.5, 0.5}, stats::MeanStd{30, 1.0, 0.5}};
+  rows[0].x_test = stats::WelchResult{0, 0, 0.00001, 0};
+  rows[0].y_test = stats::WelchResult{0, 0, 0.0002, 0};
+  rows[0].vision_x_test = stats::WelchResult{0, 0, 0.0123, 0};
+  rows[0].vision_y_test = stats::WelchResult{0, 0, 0.0456, 0};
   const std::string text = format_table3(rows);
   EXPECT_NE(text.find("n (s/v/m)  Single-stage  Vision-only  Multi-stage  p (s/m)   p (v/m)"), std::string::npos)
       << text;

@@ -1,12 +1,12 @@
 # The experiment harness: its parts in-process (c2f_app), and the command end to end.
 add_executable(experiment_plan_test plan_test.cpp parallel_runner_test.cpp outcome_wire_test.cpp shard_test.cpp
   friction_corner_test.cpp)
-target_link_libraries(experiment_plan_test PRIVATE c2f_app tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main)
+target_link_libraries(experiment_plan_test PRIVATE c2f_app tinyxml2::tinyxml2 fmt::fmt GTest::gtest_main c2f_warnings)
 gtest_discover_tests(experiment_plan_test)
 
 add_executable(experiment_cli_test cli_test.cpp)
 target_compile_definitions(experiment_cli_test PRIVATE C2F_BINARY="$<TARGET_FILE:c2f>")
-target_link_libraries(experiment_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(experiment_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main c2f_warnings)
 add_dependencies(experiment_cli_test c2f)
 gtest_discover_tests(experiment_cli_test PROPERTIES TIMEOUT 600)
 
