@@ -29,20 +29,25 @@ class TypeInfo {
   using FromValueFn = std::optional<std::any> (*)(const script::Value& value);
   using ToStringFn = std::string (*)(const std::any& value, const EnumRegistry& enums);
 
+  /// What a value of this type is in scripts without a conversion: exactly bool,
+  /// std::int64_t, double or std::string; kOther for every other type (see to_value).
+  enum class ScriptType : std::uint8_t { kOther, kBool, kInt, kDouble, kString };
+
   /// The "any type" description: no locked type, no conversions.
   static TypeInfo any_type() { return TypeInfo(); }
 
   template <class T>
   static TypeInfo of();
 
-  bool is_any() const { return type_ == std::type_index(typeid(void)); }
+  bool is_any() const { return is_any_; }
   std::type_index type() const { return type_; }
   /// "double", "string", "Pose2", the registered enum name, ... ("any" for any_type()).
   std::string name(const EnumRegistry* enums = nullptr) const;
   /// True for types a literal attribute can be converted to.
   bool parsable() const { return parse_ != nullptr; }
-  bool is_string() const { return type_ == std::type_index(typeid(std::string)); }
+  bool is_string() const { return is_string_; }
   bool is_enum() const { return is_enum_; }
+  ScriptType script_type() const { return script_type_; }
 
   /// Throws ConversionError when the text is bad or the type has no text form.
   std::any parse(std::string_view text, const EnumRegistry& enums) const;
@@ -55,7 +60,12 @@ class TypeInfo {
   TypeInfo() : type_(typeid(void)) {}
   std::type_index type_;
   std::string static_name_;
+  // is_any() and is_string() are asked on every blackboard access: flags, not type_index
+  // comparisons (which may compare the mangled names).
+  bool is_any_ = true;
+  bool is_string_ = false;
   bool is_enum_ = false;
+  ScriptType script_type_ = ScriptType::kOther;
   ParseFn parse_ = nullptr;
   ToValueFn to_value_ = nullptr;
   FromValueFn from_value_ = nullptr;
@@ -130,6 +140,12 @@ TypeInfo TypeInfo::of() {
   static_assert(!std::is_reference_v<T> && !std::is_const_v<T>);
   TypeInfo info;
   info.type_ = std::type_index(typeid(T));
+  info.is_any_ = std::is_void_v<T>;
+  info.is_string_ = std::is_same_v<T, std::string>;
+  if constexpr (std::is_same_v<T, bool>) info.script_type_ = ScriptType::kBool;
+  if constexpr (std::is_same_v<T, std::int64_t>) info.script_type_ = ScriptType::kInt;
+  if constexpr (std::is_same_v<T, double>) info.script_type_ = ScriptType::kDouble;
+  if constexpr (std::is_same_v<T, std::string>) info.script_type_ = ScriptType::kString;
   info.is_enum_ = std::is_enum_v<T>;
   if constexpr (HasStringConverter<T>) {
     info.static_name_ = StringConverter<T>::type_name();
