@@ -30,6 +30,13 @@ std::any any_of_value(const script::Value& v) {
 
 }  // namespace
 
+Blackboard::Blackboard(Ptr parent)
+    : parent_(parent),
+      layout_version_(parent ? parent->layout_version_ : std::make_shared<std::uint64_t>(0)) {}
+
+// Keys that resolved through this scope (remapped, autoremapped, "@") no longer do.
+Blackboard::~Blackboard() { layout_changed(); }
+
 Blackboard::Ptr Blackboard::create(Ptr parent) {
   Ptr bb(new Blackboard(parent));
   if (parent) bb->enums_ = parent->enums_;
@@ -44,6 +51,17 @@ Blackboard::Ptr Blackboard::root() {
 
 void Blackboard::add_remapping(std::string internal, std::string external) {
   internal_to_external_[std::move(internal)] = std::move(external);
+  layout_changed();
+}
+
+void Blackboard::enable_autoremap(bool enabled) {
+  autoremap_ = enabled;
+  layout_changed();
+}
+
+void Blackboard::set_enums(std::shared_ptr<const EnumRegistry> enums) {
+  enums_ = std::move(enums);
+  layout_changed();
 }
 
 const EnumRegistry& Blackboard::enums() const { return enums_ ? *enums_ : empty_enums(); }
@@ -79,6 +97,7 @@ std::shared_ptr<Blackboard::Entry> Blackboard::create_entry(std::string_view key
   auto entry = std::make_shared<Entry>();
   if (!info.is_string()) entry->info = info;
   storage_.emplace(std::string(key), entry);
+  layout_changed();
   return entry;
 }
 
@@ -166,52 +185,64 @@ void Blackboard::set_from_string(std::string_view key, std::string_view text) {
 std::optional<script::Value> Blackboard::get_value(std::string_view key) const {
   auto entry = get_entry(key);
   if (!entry) return std::nullopt;
-  if (!entry->value.has_value()) return script::Value{};
-  if (const auto* s = std::any_cast<std::string>(&entry->value)) return script::Value(*s);
-  auto v = entry->info.to_value(entry->value);
+  script::Value v;
+  read_value(*entry, key, v);
+  return v;
+}
+
+script::Value Blackboard::converted_value(const Entry& entry, std::string_view key) const {
+  if (!entry.value.has_value()) return script::Value{};
+  auto v = entry.info.to_value(entry.value);
   if (!v) {
     throw BlackboardError(fmt::format("entry '{}' of type {} cannot be used in a script", key,
-                                      entry->info.name(&enums())));
+                                      entry.info.name(&enums())));
   }
-  return v;
+  return std::move(*v);
 }
 
 void Blackboard::set_value(std::string_view key, const script::Value& value) {
   auto entry = get_entry(key);
   if (!entry) entry = create_entry(key, type_of_value(value));
+  assign_value(*entry, key, value);
+}
+
+void Blackboard::assign_value(Entry& entry, std::string_view key, const script::Value& value) {
   if (std::holds_alternative<std::monostate>(value)) {
-    entry->value.reset();
-    ++entry->sequence_id;
+    entry.value.reset();
+    ++entry.sequence_id;
     return;
   }
-  if (entry->info.is_any()) {
-    if (!std::holds_alternative<std::string>(value)) entry->info = type_of_value(value);
-    entry->value = any_of_value(value);
-    ++entry->sequence_id;
+  if (entry.info.is_any()) {
+    if (!std::holds_alternative<std::string>(value)) entry.info = type_of_value(value);
+    entry.value = any_of_value(value);
+    ++entry.sequence_id;
     return;
   }
-  std::optional<std::any> converted = entry->info.from_value(value);
+  std::optional<std::any> converted = entry.info.from_value(value);
   if (!converted) {
     if (const auto* s = std::get_if<std::string>(&value)) {
       try {
-        converted = entry->info.parse(*s, enums());
+        converted = entry.info.parse(*s, enums());
       } catch (const std::exception& e) {
         throw BlackboardError(fmt::format("cannot assign '{}' to entry '{}' of type {}: {}", *s, key,
-                                          entry->info.name(&enums()), e.what()));
+                                          entry.info.name(&enums()), e.what()));
       }
     }
   }
   if (!converted) {
     throw BlackboardError(fmt::format("cannot assign {} {} to entry '{}' of type {}", script::type_name(value),
-                                      script::to_string(value), key, entry->info.name(&enums())));
+                                      script::to_string(value), key, entry.info.name(&enums())));
   }
-  entry->value = std::move(*converted);
-  ++entry->sequence_id;
+  entry.value = std::move(*converted);
+  ++entry.sequence_id;
 }
 
 void Blackboard::unset(std::string_view key) {
   const auto it = storage_.find(key);
-  if (it != storage_.end()) storage_.erase(it);
+  if (it != storage_.end()) {
+    storage_.erase(it);
+    layout_changed();
+  }
 }
 
 std::vector<std::string> Blackboard::keys() const {

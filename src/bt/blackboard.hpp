@@ -42,6 +42,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
  public:
   using Ptr = std::shared_ptr<Blackboard>;
 
+  /// A locked entry holds a value of its type (or none); an unlocked one a std::string (or none).
   struct Entry {
     std::any value;                           ///< empty: declared, never written
     TypeInfo info = TypeInfo::any_type();     ///< any_type(): not locked
@@ -50,6 +51,15 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
 
   /// A new blackboard; `parent` for a SubTree scope (nullptr for a root).
   static Ptr create(Ptr parent = nullptr);
+  ~Blackboard();
+  Blackboard(const Blackboard&) = delete;
+  Blackboard& operator=(const Blackboard&) = delete;
+
+  /// Changes whenever what a key resolves to may have changed anywhere in this blackboard's
+  /// family (a root and the scopes created below it): an entry created or unset, a remapping
+  /// added, autoremap or the enumerators set, a scope destroyed. A cache of get_entry results
+  /// (BoundScript) is valid while this stays the same. Values written do not change it.
+  std::uint64_t layout_version() const { return *layout_version_; }
 
   Ptr parent() const { return parent_.lock(); }
   /// The top of the parent chain (itself for a root).
@@ -59,10 +69,10 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   /// (which may itself be "@key").
   void add_remapping(std::string internal, std::string external);
   /// `_autoremap`: every non-private key not stored here resolves in the parent.
-  void enable_autoremap(bool enabled) { autoremap_ = enabled; }
+  void enable_autoremap(bool enabled);
 
   /// Enumerators used to convert strings of enum types (the factory's).
-  void set_enums(std::shared_ptr<const EnumRegistry> enums) { enums_ = std::move(enums); }
+  void set_enums(std::shared_ptr<const EnumRegistry> enums);
   const EnumRegistry& enums() const;
 
   /// The entry k resolves to (see top of file), nullptr if none.
@@ -92,6 +102,11 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   /// Script write; a new entry takes the value's type. Throws BlackboardError on a type clash.
   void set_value(std::string_view key, const script::Value& value);
 
+  /// get_value and set_value on an entry already resolved (by get_entry) for `key`; `key`
+  /// only names it in errors. read_value stores the value in `out`.
+  void read_value(const Entry& entry, std::string_view key, script::Value& out) const;
+  void assign_value(Entry& entry, std::string_view key, const script::Value& value);
+
   /// BT.CPP unset: removes `key` from THIS scope's own storage (no remapping, no parent, no
   /// "@"); nothing when absent. Nodes holding the entry keep their copy of the pointer.
   void unset(std::string_view key);
@@ -102,7 +117,10 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   std::string to_text(std::string_view key) const;
 
  private:
-  explicit Blackboard(Ptr parent) : parent_(parent) {}
+  explicit Blackboard(Ptr parent);
+  void layout_changed() { ++*layout_version_; }
+  /// read_value's general case (empty, unlocked non-string, or a type scripts convert).
+  script::Value converted_value(const Entry& entry, std::string_view key) const;
   std::shared_ptr<Entry> find_local(std::string_view key) const;
   std::shared_ptr<Entry> create_entry(std::string_view key, const TypeInfo& info);
   void write_any(std::string_view key, std::any value, const TypeInfo& info);
@@ -113,7 +131,28 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   std::map<std::string, std::string, std::less<>> internal_to_external_;
   bool autoremap_ = false;
   std::shared_ptr<const EnumRegistry> enums_;
+  std::shared_ptr<std::uint64_t> layout_version_;  ///< shared with the parent
 };
+
+inline void Blackboard::read_value(const Entry& entry, std::string_view key, script::Value& out) const {
+  // The script's own types are read in place; the rest is converted (or refused) out of line.
+  // Only an unlocked entry holds a string (strings never lock), and a locked one its type.
+  if (entry.value.has_value()) {
+    if (entry.info.is_any()) {
+      if (const auto* s = std::any_cast<std::string>(&entry.value)) {
+        out = *s;
+        return;
+      }
+    }
+    switch (entry.info.script_type()) {
+      case TypeInfo::ScriptType::kBool: out = std::any_cast<bool>(entry.value); return;
+      case TypeInfo::ScriptType::kInt: out = std::any_cast<std::int64_t>(entry.value); return;
+      case TypeInfo::ScriptType::kDouble: out = std::any_cast<double>(entry.value); return;
+      default: break;
+    }
+  }
+  out = converted_value(entry, key);
+}
 
 template <class T>
 void Blackboard::set(std::string_view key, T value) {

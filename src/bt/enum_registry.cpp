@@ -10,6 +10,7 @@ void EnumRegistry::add(std::type_index type, std::string type_name,
   e.type_name = std::move(type_name);
   e.values = values;
   for (const auto& [name, value] : values) script_values_.emplace(name, value);
+  ++version_;
 }
 
 std::optional<std::int64_t> EnumRegistry::value_of(std::type_index type, std::string_view name) const {

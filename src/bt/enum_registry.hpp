@@ -29,6 +29,8 @@ class EnumRegistry {
   std::string type_name(std::type_index type) const;
   /// "A|B|C": for manifests and error messages.
   std::string names(std::type_index type) const;
+  /// Incremented by every add(): lets a cache of script_value results know it is stale.
+  std::uint64_t version() const { return version_; }
 
  private:
   struct EnumType {
@@ -37,6 +39,7 @@ class EnumRegistry {
   };
   std::map<std::type_index, EnumType> types_;
   std::map<std::string, std::int64_t, std::less<>> script_values_;
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace c2f::bt

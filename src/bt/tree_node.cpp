@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "bt/blackboard_environment.hpp"
+#include "bt/bound_script.hpp"
 #include "bt/script/program.hpp"
 
 namespace c2f::bt {
@@ -50,11 +50,24 @@ std::string_view attribute_name(PostCondition c) {
   return "";
 }
 
+struct TreeNode::ConditionScripts {
+  std::array<std::optional<BoundScript>, static_cast<std::size_t>(PreCondition::kCount)> pre;
+  std::array<std::optional<BoundScript>, static_cast<std::size_t>(PostCondition::kCount)> post;
+};
+
 TreeNode::TreeNode(std::string name, NodeConfig config) : name_(std::move(name)), config_(std::move(config)) {
   if (!config_.blackboard) config_.blackboard = Blackboard::create();
   if (!config_.enums) config_.enums = empty_registry();
   for (const auto& p : config_.pre_conditions) has_pre_conditions_ = has_pre_conditions_ || p != nullptr;
   for (const auto& p : config_.post_conditions) has_post_conditions_ = has_post_conditions_ || p != nullptr;
+  if (!has_pre_conditions_ && !has_post_conditions_) return;
+  conditions_ = std::make_unique<ConditionScripts>();
+  for (std::size_t i = 0; i < config_.pre_conditions.size(); ++i) {
+    if (const auto& p = config_.pre_conditions[i]) conditions_->pre[i].emplace(*p, config_.blackboard);
+  }
+  for (std::size_t i = 0; i < config_.post_conditions.size(); ++i) {
+    if (const auto& p = config_.post_conditions[i]) conditions_->post[i].emplace(*p, config_.blackboard);
+  }
 }
 
 TreeNode::~TreeNode() = default;
@@ -76,7 +89,7 @@ NodeStatus TreeNode::execute_tick() {
 
 void TreeNode::halt_node() {
   halt();
-  if (const auto& p = config_.post_conditions[static_cast<std::size_t>(PostCondition::kOnHalted)]) run_script(*p);
+  if (has_post_conditions_) run_post_condition(PostCondition::kOnHalted);
 }
 
 void TreeNode::throw_set_idle() const {
@@ -88,21 +101,19 @@ double TreeNode::now_s() const {
   return config_.context->clock().now_s();
 }
 
-void TreeNode::run_script(const script::Program& program) {
-  BlackboardEnvironment env(*config_.blackboard);
-  program.evaluate(env);
+void TreeNode::run_post_condition(PostCondition c) {
+  if (auto& script = conditions_->post[static_cast<std::size_t>(c)]) script->evaluate();
 }
 
 std::optional<NodeStatus> TreeNode::check_pre_conditions() {
-  for (std::size_t i = 0; i < config_.pre_conditions.size(); ++i) {
-    const auto& program = config_.pre_conditions[i];
+  for (std::size_t i = 0; i < conditions_->pre.size(); ++i) {
+    auto& program = conditions_->pre[i];
     if (!program) continue;
     const auto id = static_cast<PreCondition>(i);
-    BlackboardEnvironment env(*config_.blackboard);
     // As BT.CPP checkPreConditions: the conditions apply when the node starts (IDLE); only
     // `_while` is re-checked while RUNNING, halting the node when it turns false.
     if (status_ == NodeStatus::kIdle || status_ == NodeStatus::kSkipped) {
-      if (script::truthy(program->evaluate(env))) {
+      if (script::truthy(program->evaluate())) {
         if (id == PreCondition::kFailureIf) return NodeStatus::kFailure;
         if (id == PreCondition::kSuccessIf) return NodeStatus::kSuccess;
         if (id == PreCondition::kSkipIf) return NodeStatus::kSkipped;
@@ -110,7 +121,7 @@ std::optional<NodeStatus> TreeNode::check_pre_conditions() {
         return NodeStatus::kSkipped;
       }
     } else if (status_ == NodeStatus::kRunning && id == PreCondition::kWhile) {
-      if (!script::truthy(program->evaluate(env))) {
+      if (!script::truthy(program->evaluate())) {
         halt_node();
         return NodeStatus::kSkipped;
       }
@@ -120,12 +131,9 @@ std::optional<NodeStatus> TreeNode::check_pre_conditions() {
 }
 
 void TreeNode::run_post_conditions(NodeStatus status) {
-  const auto run = [this](PostCondition c) {
-    if (const auto& p = config_.post_conditions[static_cast<std::size_t>(c)]) run_script(*p);
-  };
-  if (status == NodeStatus::kSuccess) run(PostCondition::kOnSuccess);
-  if (status == NodeStatus::kFailure) run(PostCondition::kOnFailure);
-  run(PostCondition::kAlways);
+  if (status == NodeStatus::kSuccess) run_post_condition(PostCondition::kOnSuccess);
+  if (status == NodeStatus::kFailure) run_post_condition(PostCondition::kOnFailure);
+  run_post_condition(PostCondition::kAlways);
 }
 
 const PortBinding* TreeNode::binding(std::string_view port) const {

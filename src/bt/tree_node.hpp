@@ -149,13 +149,17 @@ class TreeNode {
   [[noreturn]] void throw_port_error(std::string_view port, std::string_view what) const;
   std::optional<NodeStatus> check_pre_conditions();
   void run_post_conditions(NodeStatus status);
-  void run_script(const script::Program& program);
+  void run_post_condition(PostCondition c);
+
+  /// config_'s pre/post-condition programs, bound to config_.blackboard (BoundScript).
+  struct ConditionScripts;
 
   std::string name_;
   NodeConfig config_;
   NodeStatus status_ = NodeStatus::kIdle;
   bool has_pre_conditions_ = false;
   bool has_post_conditions_ = false;
+  std::unique_ptr<ConditionScripts> conditions_;  ///< null when the node has none
 };
 
 

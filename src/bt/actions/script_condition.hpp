@@ -4,7 +4,7 @@
 #include <string>
 
 #include "bt/action_node.hpp"
-#include "bt/script/program.hpp"
+#include "bt/bound_script.hpp"
 
 namespace c2f::bt {
 
@@ -20,7 +20,7 @@ class ScriptCondition : public ConditionNode {
   NodeStatus tick() override;
 
  private:
-  script::Program program_;
+  BoundScript script_;
 };
 
 }  // namespace c2f::bt

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "bt/action_node.hpp"
-#include "bt/script/program.hpp"
+#include "bt/bound_script.hpp"
 
 namespace c2f::bt {
 
@@ -21,7 +21,7 @@ class ScriptNode : public SyncActionNode {
   NodeStatus tick() override;
 
  private:
-  script::Program program_;
+  BoundScript script_;
 };
 
 }  // namespace c2f::bt

@@ -1,7 +1,5 @@
 #include "bt/decorators/precondition_node.hpp"
 
-#include "bt/blackboard_environment.hpp"
-
 namespace c2f::bt {
 
 PreconditionNode::PreconditionNode(const std::string& name, const NodeConfig& config)
@@ -11,15 +9,16 @@ PreconditionNode::PreconditionNode(const std::string& name, const NodeConfig& co
 
 void PreconditionNode::load_script() {
   const std::string code = get_input<std::string>("if");
-  if (program_.empty() || program_.code() != code) program_ = script::Program::compile(code);
+  if (!script_ || script_->program().code() != code) {
+    script_.emplace(script::Program::compile(code), config().blackboard);
+  }
 }
 
 NodeStatus PreconditionNode::tick() {
   load_script();
   const NodeStatus otherwise = get_input<NodeStatus>("else");
   if (!child_started_) {
-    BlackboardEnvironment env(blackboard());
-    if (!script::truthy(program_.evaluate(env))) return otherwise;
+    if (!script::truthy(script_->evaluate())) return otherwise;
     child_started_ = true;
   }
   const NodeStatus s = child()->execute_tick();

@@ -1,9 +1,10 @@
 #pragma once
 // Precondition(if, else) (BT.CPP 4.x PreconditionNode): ticks the child only when a script holds.
+#include <optional>
 #include <string>
 
 #include "bt/decorator_node.hpp"
-#include "bt/script/program.hpp"
+#include "bt/bound_script.hpp"
 
 namespace c2f::bt {
 
@@ -29,7 +30,7 @@ class PreconditionNode : public DecoratorNode {
   /// Compiles `if` when its text differs from the last compiled one.
   void load_script();
 
-  script::Program program_;
+  std::optional<BoundScript> script_;
   bool child_started_ = false;
 };
 

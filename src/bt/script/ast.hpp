@@ -27,7 +27,8 @@ enum class Op {
 const char* op_text(Op op);
 
 /// One syntax-tree node. `children` holds the operands in source order; a comparison chain
-/// has n operands and n-1 entries in `chain`; an assignment's target is `name`.
+/// has n operands and n-1 entries in `chain`; an assignment's target is `name`. A name or an
+/// assignment has `slot`: the index of `name` in Program::variables().
 struct Node {
   NodeKind kind = NodeKind::kLiteral;
   Op op = Op::kAdd;
@@ -35,6 +36,7 @@ struct Node {
   int height = 1;  // 1 + the tallest child: bounds the evaluator's recursion
   Value literal;
   std::string name;
+  std::size_t slot = 0;
   std::vector<Op> chain;
   std::vector<std::unique_ptr<Node>> children;
 };
@@ -42,8 +44,8 @@ struct Node {
 /// Parses a whole script into statements; throws ScriptError.
 std::vector<std::unique_ptr<Node>> parse_statements(std::string_view code, int max_depth);
 
-/// Evaluates one node against the environment; throws ScriptError.
+/// Evaluates one node against the environment into `out`; throws ScriptError.
 class Environment;
-Value evaluate_node(const Node& node, Environment& env);
+void evaluate_node(const Node& node, Environment& env, Value& out);
 
 }  // namespace c2f::bt::script

@@ -81,6 +81,15 @@ std::int64_t bitwise_operand(const Value& v, Op op, int column) {
 }
 
 Value arithmetic(Op op, const Value& a, const Value& b, int column) {
+  // The common case first: + - * of two integers that do not overflow.
+  const auto* ia = std::get_if<std::int64_t>(&a);
+  const auto* ib = std::get_if<std::int64_t>(&b);
+  if (ia != nullptr && ib != nullptr) {
+    std::int64_t r = 0;
+    if (op == Op::kAdd && !__builtin_add_overflow(*ia, *ib, &r)) return r;
+    if (op == Op::kSub && !__builtin_sub_overflow(*ia, *ib, &r)) return r;
+    if (op == Op::kMul && !__builtin_mul_overflow(*ia, *ib, &r)) return r;
+  }
   require_initialized(a, "left", op, column);
   require_initialized(b, "right", op, column);
   if (op == Op::kConcat) return to_string(a) + to_string(b);
@@ -175,16 +184,24 @@ Op compound_to_binary(Op op) {
   }
 }
 
-Value assign(const Node& node, Environment& env) {
-  Value value;
+void eval(const Node& node, Environment& env, Value& out);
+
+// An operand: a literal is used in place, anything else is evaluated into `scratch`.
+const Value& operand(const Node& node, Environment& env, Value& scratch) {
+  if (node.kind == NodeKind::kLiteral) return node.literal;
+  eval(node, env, scratch);
+  return scratch;
+}
+
+void assign(const Node& node, Environment& env, Value& value) {
   if (node.op == Op::kCreate) {
-    value = evaluate_node(*node.children[0], env);
+    eval(*node.children[0], env, value);
   } else {
-    const std::optional<Value> current = env.get(node.name);
+    const std::optional<Value> current = env.get_variable(node.slot, node.name);
     if (!current) {
       throw ScriptError(fmt::format("blackboard entry '{}' does not exist; use ':=' to create it", node.name), node.column);
     }
-    value = evaluate_node(*node.children[0], env);
+    eval(*node.children[0], env, value);
     if (node.op != Op::kAssign) {
       if (is_empty(*current)) {
         throw ScriptError(fmt::format("the left operand of '{}' is not initialized", op_text(node.op)), node.column);
@@ -198,60 +215,80 @@ Value assign(const Node& node, Environment& env) {
     throw ScriptError(fmt::format("the right operand of '{}' is not initialized", op_text(node.op)), node.column);
   }
   try {
-    env.set(node.name, value);
+    env.set_variable(node.slot, node.name, value);
   } catch (const ScriptError& e) {
     throw ScriptError(fmt::format("cannot assign to '{}': {}", node.name, e.message()), node.column);
   } catch (const std::exception& e) {
     throw ScriptError(fmt::format("cannot assign to '{}': {}", node.name, e.what()), node.column);
   }
-  return env.get(node.name).value_or(value);
+  if (auto stored = env.get_variable(node.slot, node.name)) value = std::move(*stored);
+}
+
+void logical(const Node& node, Environment& env, Value& out) {
+  const Value& a = operand(*node.children[0], env, out);
+  require_initialized(a, "left", node.op, node.column);
+  const bool left = truthy(a);
+  if (node.op == Op::kAnd ? !left : left) {  // short-circuit
+    out = left;
+    return;
+  }
+  const Value& b = operand(*node.children[1], env, out);
+  require_initialized(b, "right", node.op, node.column);
+  out = truthy(b);
+}
+
+bool compare_chain(const Node& node, Environment& env) {
+  Value scratch[2];  // the operands of the pair being compared (when not literals)
+  const Value* lhs = &operand(*node.children[0], env, scratch[0]);
+  for (std::size_t i = 0; i < node.chain.size(); ++i) {
+    const Value& rhs = operand(*node.children[i + 1], env, scratch[(i + 1) % 2]);
+    if (!compare_pair(node.chain[i], *lhs, rhs, env, node.column)) return false;
+    lhs = &rhs;
+  }
+  return true;
+}
+
+// Evaluates `node` into `out` (which the caller owns: no temporary Value per node).
+void eval(const Node& node, Environment& env, Value& out) {
+  switch (node.kind) {
+    case NodeKind::kLiteral:
+      out = node.literal;
+      return;
+    case NodeKind::kName:
+      if (!env.resolve(node.slot, node.name, out)) {
+        throw ScriptError(fmt::format("unknown variable '{}'", node.name), node.column);
+      }
+      return;
+    case NodeKind::kUnary:
+      out = unary(node.op, operand(*node.children[0], env, out), node.column);
+      return;
+    case NodeKind::kBinary: {
+      Value right;
+      const Value& a = operand(*node.children[0], env, out);
+      const Value& b = operand(*node.children[1], env, right);
+      out = arithmetic(node.op, a, b, node.column);
+      return;
+    }
+    case NodeKind::kLogical:
+      logical(node, env, out);
+      return;
+    case NodeKind::kCompare:
+      out = compare_chain(node, env);
+      return;
+    case NodeKind::kTernary: {
+      const Value& condition = operand(*node.children[0], env, out);
+      if (is_empty(condition)) throw ScriptError("the condition of '?:' is not initialized", node.column);
+      eval(*node.children[truthy(condition) ? 1 : 2], env, out);
+      return;
+    }
+    case NodeKind::kAssign:
+      assign(node, env, out);
+      return;
+  }
 }
 
 }  // namespace
 
-Value evaluate_node(const Node& node, Environment& env) {
-  switch (node.kind) {
-    case NodeKind::kLiteral:
-      return node.literal;
-    case NodeKind::kName: {
-      if (const auto e = env.enum_value(node.name)) return *e;
-      if (auto v = env.get(node.name)) return std::move(*v);
-      throw ScriptError(fmt::format("unknown variable '{}'", node.name), node.column);
-    }
-    case NodeKind::kUnary:
-      return unary(node.op, evaluate_node(*node.children[0], env), node.column);
-    case NodeKind::kBinary: {
-      const Value a = evaluate_node(*node.children[0], env);
-      const Value b = evaluate_node(*node.children[1], env);
-      return arithmetic(node.op, a, b, node.column);
-    }
-    case NodeKind::kLogical: {
-      const Value a = evaluate_node(*node.children[0], env);
-      require_initialized(a, "left", node.op, node.column);
-      const bool left = truthy(a);
-      if (node.op == Op::kAnd ? !left : left) return left;  // short-circuit
-      const Value b = evaluate_node(*node.children[1], env);
-      require_initialized(b, "right", node.op, node.column);
-      return truthy(b);
-    }
-    case NodeKind::kCompare: {
-      Value lhs = evaluate_node(*node.children[0], env);
-      for (std::size_t i = 0; i < node.chain.size(); ++i) {
-        Value rhs = evaluate_node(*node.children[i + 1], env);
-        if (!compare_pair(node.chain[i], lhs, rhs, env, node.column)) return false;
-        lhs = std::move(rhs);
-      }
-      return true;
-    }
-    case NodeKind::kTernary: {
-      const Value condition = evaluate_node(*node.children[0], env);
-      if (is_empty(condition)) throw ScriptError("the condition of '?:' is not initialized", node.column);
-      return evaluate_node(*node.children[truthy(condition) ? 1 : 2], env);
-    }
-    case NodeKind::kAssign:
-      return assign(node, env);
-  }
-  return {};
-}
+void evaluate_node(const Node& node, Environment& env, Value& out) { eval(node, env, out); }
 
 }  // namespace c2f::bt::script

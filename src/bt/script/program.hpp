@@ -42,10 +42,15 @@ class Program {
 
   bool empty() const { return statements_.empty(); }
   const std::string& code() const { return code_; }
+  /// The distinct variable names the script reads or writes (enumerator names included), in
+  /// order of first appearance. A name's index here is the `slot` the evaluator passes to the
+  /// Environment's slot functions.
+  const std::vector<std::string>& variables() const { return variables_; }
 
  private:
   std::string code_;
   std::vector<std::shared_ptr<const Node>> statements_;
+  std::vector<std::string> variables_;
 };
 
 }  // namespace c2f::bt::script
