@@ -37,7 +37,7 @@ bool is_condition_attribute(std::string_view a) {
   return condition_of<PreCondition>(a).has_value() || condition_of<PostCondition>(a).has_value();
 }
 
-std::string node_label(const XMLElement* e, const std::string& type) {
+std::string node_label(const XMLElement* e, std::string_view type) {
   const char* name = e->Attribute("name");
   if (name != nullptr && *name != '\0' && type != name) return fmt::format("node '{}' ({})", name, type);
   return fmt::format("node '{}'", type);
@@ -95,54 +95,76 @@ Tree TreeBuilder::build(Blackboard::Ptr root_blackboard, const std::string& sour
     fail(scope, def.element, fmt::format("BehaviorTree '{}' must have exactly one root node; it has {}", def.id, n));
   }
   const XMLElement* root_element = def.element->FirstChildElement();
-  tree.root_ = build_element(root_element, scope, def.id + "/" + component_of(root_element, scope), 0);
+  const ElementType root_type = type_of(root_element, scope);
+  tree.root_ = build_element(root_element, root_type, scope,
+                             def.id + "/" + std::string(component_of(root_element, root_type)), 0);
   tree.main_tree_id_ = def.id;
   tree_ = nullptr;
   return tree;
 }
 
-std::string TreeBuilder::type_of(const XMLElement* e, const Scope& scope, bool& is_subtree) const {
+TreeBuilder::ElementType TreeBuilder::type_of(const XMLElement* e, const Scope& scope) const {
   const std::string_view name = e->Name();
-  is_subtree = false;
+  ElementType type;
   if (is_explicit_kind(name) || name == "SubTree") {
     const char* id = e->Attribute("ID");
     if (id == nullptr || *id == '\0') fail(scope, e, fmt::format("<{}> without an ID attribute", name));
-    is_subtree = name == "SubTree";
-    return id;
+    type.id = id;
+    type.is_subtree = name == "SubTree";
+    if (!type.is_subtree) type.manifest = factory_.manifest(type.id);
+    return type;
   }
-  if (factory_.manifest(name) == nullptr && documents_.trees().count(name) != 0) is_subtree = true;
-  return std::string(name);
+  type.id = name;
+  type.manifest = factory_.manifest(name);
+  type.is_subtree = type.manifest == nullptr && documents_.trees().count(name) != 0;
+  return type;
 }
 
-std::string TreeBuilder::component_of(const XMLElement* e, const Scope& scope) const {
+std::string_view TreeBuilder::component_of(const XMLElement* e, const ElementType& type) {
   const char* name = e->Attribute("name");
   if (name != nullptr && *name != '\0') return name;
-  bool is_subtree = false;
-  return type_of(e, scope, is_subtree);
+  return type.id;
 }
 
-std::vector<std::string> TreeBuilder::child_paths(const XMLElement* e, const Scope& scope,
-                                                  const std::string& parent_path) const {
-  std::vector<std::string> bases;
+std::vector<TreeBuilder::Child> TreeBuilder::children_of(const XMLElement* e, const Scope& scope,
+                                                         const std::string& parent_path) const {
+  std::vector<Child> children;
+  std::vector<std::string_view> components;
   for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
-    bases.push_back(component_of(c, scope));
+    children.push_back(Child{c, type_of(c, scope), {}});
+    components.push_back(component_of(c, children.back().type));
   }
-  std::map<std::string, std::size_t> total;
-  for (const auto& b : bases) ++total[b];
-  std::map<std::string, std::size_t> seen;
-  std::vector<std::string> paths;
-  for (const auto& b : bases) {
-    if (total[b] > 1) {
-      paths.push_back(fmt::format("{}/{}#{}", parent_path, b, ++seen[b]));
-    } else {
-      paths.push_back(parent_path + "/" + b);
+  // Siblings sharing a component get "#1", "#2", ... in document order: sort the indices by
+  // component (stably, so document order within one), then number each run of equal ones.
+  std::vector<std::size_t> order(children.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return components[a] < components[b]; });
+  std::vector<std::size_t> suffix(children.size(), 0);  // 0: the component is unique
+  for (std::size_t begin = 0; begin < order.size();) {
+    std::size_t end = begin + 1;
+    while (end < order.size() && components[order[end]] == components[order[begin]]) ++end;
+    if (end - begin > 1) {
+      for (std::size_t k = begin; k < end; ++k) suffix[order[k]] = k - begin + 1;
+    }
+    begin = end;
+  }
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    std::string& path = children[i].path;
+    path.reserve(parent_path.size() + components[i].size() + 8);
+    path += parent_path;
+    path += '/';
+    path += components[i];
+    if (suffix[i] != 0) {
+      path += '#';
+      path += std::to_string(suffix[i]);
     }
   }
-  return paths;
+  return children;
 }
 
-NodeConfig TreeBuilder::base_config(const XMLElement* e, const Scope& scope, const std::string& type_id,
-                                    const std::string& path) {
+NodeConfig TreeBuilder::base_config(const XMLElement* e, const Scope& scope, std::string_view type_id,
+                                    std::string path) {
   if (tree_->node_list_.size() >= kMaxNodes) {
     fail(scope, e, fmt::format("the tree has more than {} nodes (subtrees instantiated too often?)", kMaxNodes));
   }
@@ -150,7 +172,7 @@ NodeConfig TreeBuilder::base_config(const XMLElement* e, const Scope& scope, con
   config.blackboard = scope.blackboard;
   config.enums = factory_.enums();
   config.type_id = type_id;
-  config.path = path;
+  config.path = std::move(path);
   config.uid = static_cast<std::uint16_t>(tree_->node_list_.size() + 1);
   config.source_file = scope.file->display_name;
   config.source_line = e->GetLineNum();
@@ -166,7 +188,7 @@ TreeNode* TreeBuilder::add_node(std::unique_ptr<TreeNode> node) {
 }
 
 void TreeBuilder::bind_conditions(NodeConfig& config, const XMLElement* e, const Scope& scope,
-                                  const std::string& label) {
+                                  const Label& label) {
   for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
     const std::string_view name = a->Name();
     std::shared_ptr<const script::Program>* slot = nullptr;
@@ -180,27 +202,27 @@ void TreeBuilder::bind_conditions(NodeConfig& config, const XMLElement* e, const
     try {
       *slot = std::make_shared<const script::Program>(script::Program::compile(a->Value()));
     } catch (const script::ScriptError& err) {
-      fail(scope, e, fmt::format("{} attribute '{}': script syntax error: {}", label, name, err.what()));
+      fail(scope, e, fmt::format("{} attribute '{}': script syntax error: {}", label(), name, err.what()));
     }
   }
 }
 
 void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, const XMLElement* e,
-                             const Scope& scope, const std::string& label) {
+                             const Scope& scope, const Label& label) {
   const bool explicit_form = is_explicit_kind(e->Name());
-  std::vector<std::string> port_names;
-  for (const auto& [name, info] : manifest.ports) port_names.push_back(name);
   for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
-    const std::string name = a->Name();
+    const std::string_view name = a->Name();
     if (name == "name" || (explicit_form && name == "ID") || name == "_description") continue;
     if (is_condition_attribute(name)) continue;
-    if (manifest.ports.count(name) == 0) {
+    if (manifest.ports.find(name) == manifest.ports.end()) {
+      std::vector<std::string> port_names;
+      for (const auto& [port, info] : manifest.ports) port_names.push_back(port);
       std::string hint = did_you_mean(name, port_names);
       if (hint.empty()) {
         hint = port_names.empty() ? std::string("; it has no ports")
                                   : fmt::format("; its ports are: {}", fmt::join(port_names, ", "));
       }
-      fail(scope, e, fmt::format("{} has no port '{}'{}", label, name, hint));
+      fail(scope, e, fmt::format("{} has no port '{}'{}", label(), name, hint));
     }
   }
   const EnumRegistry& enums = *factory_.enums();
@@ -213,7 +235,7 @@ void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, c
       text = *info.default_value;
     } else {
       if (info.required()) {
-        fail(scope, e, fmt::format("{}: missing required port '{}' ({}){}", label, port, info.type.name(&enums),
+        fail(scope, e, fmt::format("{}: missing required port '{}' ({}){}", label(), port, info.type.name(&enums),
                                    info.description.empty() ? "" : ": " + info.description));
       }
       continue;
@@ -233,74 +255,72 @@ void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, c
       } catch (const BlackboardError& err) {
         fail(scope, e, fmt::format("{} port '{}': type clash on blackboard key '{}': the port is {}, but the entry is "
                                    "already {} ({})",
-                                   label, port, key, info.type.name(&enums), previous_type, err.what()));
+                                   label(), port, key, info.type.name(&enums), previous_type, err.what()));
       }
     } else if (info.direction == PortDirection::kOutput) {
-      fail(scope, e, fmt::format("{}: output port '{}' must be a blackboard key such as {{{}}}, not '{}'", label, port,
-                                 port, text));
+      fail(scope, e, fmt::format("{}: output port '{}' must be a blackboard key such as {{{}}}, not '{}'", label(),
+                                 port, port, text));
     } else if (info.type.is_any()) {
       b.literal = std::any(text);
     } else if (info.type.parsable()) {
       try {
         b.literal = info.type.parse(text, enums);
       } catch (const std::exception& err) {
-        fail(scope, e, fmt::format("{} port '{}' ({}): bad value '{}': {}", label, port, info.type.name(&enums), text,
+        fail(scope, e, fmt::format("{} port '{}' ({}): bad value '{}': {}", label(), port, info.type.name(&enums), text,
                                    err.what()));
       }
     } else {
       fail(scope, e, fmt::format("{} port '{}' has type {}, which cannot be written as text; use a blackboard key",
-                                 label, port, info.type.name(&enums)));
+                                 label(), port, info.type.name(&enums)));
     }
     config.ports.emplace(port, std::move(b));
   }
 }
 
-TreeNode* TreeBuilder::build_element(const XMLElement* e, const Scope& scope, const std::string& path,
-                                     std::size_t depth) {
+TreeNode* TreeBuilder::build_element(const XMLElement* e, const ElementType& element_type, const Scope& scope,
+                                     std::string path, std::size_t depth) {
   if (depth > kMaxDepth) fail(scope, e, fmt::format("nodes nested deeper than {} levels", kMaxDepth));
-  bool is_subtree = false;
-  const std::string type = type_of(e, scope, is_subtree);
-  if (is_subtree) return build_subtree(e, type, scope, path, depth);
-  const NodeManifest* manifest = factory_.manifest(type);
+  const std::string_view type = element_type.id;
+  if (element_type.is_subtree) return build_subtree(e, std::string(type), scope, path, depth);
+  const NodeManifest* manifest = element_type.manifest;
   if (manifest == nullptr || type == "SubTree") {
     std::vector<std::string> candidates;
     for (const auto& [id, m] : factory_.manifests()) candidates.push_back(id);
     for (const auto& [id, d] : documents_.trees()) candidates.push_back(id);
     fail(scope, e, fmt::format("unknown node '{}'{}", type, did_you_mean(type, candidates)));
   }
-  const std::string label = node_label(e, type);
+  const Label label = [e, type] { return node_label(e, type); };
   const std::size_t n = count_children(e);
   if (n < manifest->min_children || n > manifest->max_children) {
-    fail(scope, e, fmt::format("{} {} {}; it has {}", to_string(manifest->kind), label, children_rule(*manifest), n));
+    fail(scope, e,
+         fmt::format("{} {} {}; it has {}", to_string(manifest->kind), label(), children_rule(*manifest), n));
   }
-  NodeConfig config = base_config(e, scope, type, path);
+  NodeConfig config = base_config(e, scope, type, std::move(path));
   bind_ports(config, *manifest, e, scope, label);
   bind_conditions(config, e, scope, label);
   const char* name_attr = e->Attribute("name");
-  const std::string name = name_attr != nullptr && *name_attr != '\0' ? name_attr : type;
+  const std::string name(name_attr != nullptr && *name_attr != '\0' ? std::string_view(name_attr) : type);
   std::unique_ptr<TreeNode> node;
   try {
-    node = factory_.builders_.at(type)(name, config);
+    node = factory_.builders_.find(type)->second(name, config);
   } catch (const LoadError&) {
     throw;
   } catch (const script::ScriptError& err) {
-    fail(scope, e, fmt::format("{} port 'code': script syntax error: {}", label, err.what()));
+    fail(scope, e, fmt::format("{} port 'code': script syntax error: {}", label(), err.what()));
   } catch (const std::exception& err) {
-    fail(scope, e, fmt::format("{}: {}", label, err.what()));
+    fail(scope, e, fmt::format("{}: {}", label(), err.what()));
   }
-  if (!node) fail(scope, e, fmt::format("{}: its builder returned no node", label));
+  if (!node) fail(scope, e, fmt::format("{}: its builder returned no node", label()));
   TreeNode* raw = add_node(std::move(node));
   if (n == 0) return raw;
   auto* control = dynamic_cast<ControlNode*>(raw);
   auto* decorator = dynamic_cast<DecoratorNode*>(raw);
   if (control == nullptr && decorator == nullptr) {
-    fail(scope, e, fmt::format("{} is registered as a {} but is not a control or decorator class", label,
+    fail(scope, e, fmt::format("{} is registered as a {} but is not a control or decorator class", label(),
                                to_string(manifest->kind)));
   }
-  const std::vector<std::string> paths = child_paths(e, scope, path);
-  std::size_t i = 0;
-  for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement(), ++i) {
-    TreeNode* child = build_element(c, scope, paths[i], depth + 1);
+  for (Child& c : children_of(e, scope, raw->path())) {
+    TreeNode* child = build_element(c.element, c.type, scope, std::move(c.path), depth + 1);
     if (control != nullptr) {
       control->add_child(child);
     } else {
@@ -373,7 +393,7 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
   autoremap_binding.type = TypeInfo::of<bool>();
   autoremap_binding.literal = autoremap;
   config.ports.emplace("_autoremap", std::move(autoremap_binding));
-  bind_conditions(config, e, scope, label);
+  bind_conditions(config, e, scope, [&label] { return label; });
   const char* name_attr = e->Attribute("name");
   auto node = std::make_unique<SubTreeNode>(name_attr != nullptr && *name_attr != '\0' ? name_attr : id, config);
   node->set_subtree_id(id);
@@ -385,7 +405,9 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
   const std::size_t n = count_children(def.element);
   if (n != 1) fail(inner, def.element, fmt::format("BehaviorTree '{}' must have exactly one root node; it has {}", id, n));
   const XMLElement* root_element = def.element->FirstChildElement();
-  raw->set_child(build_element(root_element, inner, path + "/" + component_of(root_element, inner), depth + 1));
+  const ElementType root_type = type_of(root_element, inner);
+  raw->set_child(build_element(root_element, root_type, inner,
+                               path + "/" + std::string(component_of(root_element, root_type)), depth + 1));
   return raw;
 }
 

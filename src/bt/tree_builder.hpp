@@ -1,6 +1,8 @@
 #pragma once
 // Instantiates the main tree of an XmlDocumentSet with a Factory's types (internal to c2f_bt).
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tinyxml2.h>
@@ -28,24 +30,37 @@ class TreeBuilder {
     const XmlFile* file = nullptr;
     std::vector<std::string> subtree_stack;  ///< BehaviorTree IDs being instantiated
   };
+  /// What an element stands for. The views point into the XML document.
+  struct ElementType {
+    std::string_view id;                     ///< the type ID; the BehaviorTree ID for a SubTree
+    bool is_subtree = false;
+    const NodeManifest* manifest = nullptr;  ///< the registered type (null: none, or a SubTree)
+  };
+  /// A child element with its type and full path.
+  struct Child {
+    const tinyxml2::XMLElement* element = nullptr;
+    ElementType type;
+    std::string path;
+  };
 
-  TreeNode* build_element(const tinyxml2::XMLElement* element, const Scope& scope, const std::string& path,
-                          std::size_t depth);
+  TreeNode* build_element(const tinyxml2::XMLElement* element, const ElementType& type, const Scope& scope,
+                          std::string path, std::size_t depth);
   TreeNode* build_subtree(const tinyxml2::XMLElement* element, const std::string& subtree_id, const Scope& scope,
                           const std::string& path, std::size_t depth);
-  /// The type ID an element stands for ("" plus `is_subtree` for SubTrees).
-  std::string type_of(const tinyxml2::XMLElement* element, const Scope& scope, bool& is_subtree) const;
+  ElementType type_of(const tinyxml2::XMLElement* element, const Scope& scope) const;
   /// Path component base of an element (before any "#k").
-  std::string component_of(const tinyxml2::XMLElement* element, const Scope& scope) const;
-  /// Full paths of an element's child elements, with "#k" where components repeat.
-  std::vector<std::string> child_paths(const tinyxml2::XMLElement* element, const Scope& scope,
-                                       const std::string& parent_path) const;
+  static std::string_view component_of(const tinyxml2::XMLElement* element, const ElementType& type);
+  /// The child elements, with "#k" in their paths where components repeat.
+  std::vector<Child> children_of(const tinyxml2::XMLElement* element, const Scope& scope,
+                                 const std::string& parent_path) const;
+  /// Names the node in a message; called only when there is one to give.
+  using Label = std::function<std::string()>;
   void bind_ports(NodeConfig& config, const NodeManifest& manifest, const tinyxml2::XMLElement* element,
-                  const Scope& scope, const std::string& node_label);
+                  const Scope& scope, const Label& label);
   void bind_conditions(NodeConfig& config, const tinyxml2::XMLElement* element, const Scope& scope,
-                       const std::string& node_label);
-  NodeConfig base_config(const tinyxml2::XMLElement* element, const Scope& scope, const std::string& type_id,
-                         const std::string& path);
+                       const Label& label);
+  NodeConfig base_config(const tinyxml2::XMLElement* element, const Scope& scope, std::string_view type_id,
+                         std::string path);
   TreeNode* add_node(std::unique_ptr<TreeNode> node);
   [[noreturn]] void fail(const Scope& scope, const tinyxml2::XMLElement* element, const std::string& message) const;
 
