@@ -112,14 +112,20 @@ void Factory::add_manifest(NodeManifest manifest, NodeBuilder builder) {
   if (manifests_.count(manifest.id) != 0) {
     throw std::logic_error("Factory: node type '" + manifest.id + "' is already registered");
   }
-  builders_.emplace(manifest.id, std::move(builder));
+  const auto b = builders_.emplace(manifest.id, std::move(builder)).first;
   const std::string id = manifest.id;
-  manifests_.emplace(id, std::move(manifest));
+  const auto m = manifests_.emplace(id, std::move(manifest)).first;
+  index_[m->first] = Registered{&m->second, &b->second};
 }
 
 const NodeManifest* Factory::manifest(std::string_view id) const {
-  const auto it = manifests_.find(id);
-  return it == manifests_.end() ? nullptr : &it->second;
+  const auto it = index_.find(id);
+  return it == index_.end() ? nullptr : it->second.manifest;
+}
+
+const NodeBuilder* Factory::builder(std::string_view id) const {
+  const auto it = index_.find(id);
+  return it == index_.end() ? nullptr : it->second.builder;
 }
 
 void Factory::set_clock(std::shared_ptr<Clock> clock) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -91,8 +92,17 @@ class Factory {
   template <class T>
   static NodeManifest make_manifest(const std::string& id, std::string description);
 
+  /// The builder registered for `id`, nullptr if none.
+  const NodeBuilder* builder(std::string_view id) const;
+
   std::map<std::string, NodeManifest, std::less<>> manifests_;
   std::map<std::string, NodeBuilder, std::less<>> builders_;
+  /// Hashed index of both maps, consulted once per XML element (keys view manifests_' keys).
+  struct Registered {
+    const NodeManifest* manifest = nullptr;
+    const NodeBuilder* builder = nullptr;
+  };
+  std::unordered_map<std::string_view, Registered> index_;
   std::shared_ptr<EnumRegistry> enums_;
   std::shared_ptr<Clock> clock_;
   friend class TreeBuilder;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -134,20 +135,14 @@ std::vector<TreeBuilder::Child> TreeBuilder::children_of(const XMLElement* e, co
     children.push_back(Child{c, type_of(c, scope), {}});
     components.push_back(component_of(c, children.back().type));
   }
-  // Siblings sharing a component get "#1", "#2", ... in document order: sort the indices by
-  // component (stably, so document order within one), then number each run of equal ones.
-  std::vector<std::size_t> order(children.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return components[a] < components[b]; });
+  // Siblings sharing a component get "#1", "#2", ... in document order.
+  std::unordered_map<std::string_view, std::pair<std::size_t, std::size_t>> uses;  // component -> total, seen
+  uses.reserve(components.size());
+  for (const auto c : components) ++uses[c].first;
   std::vector<std::size_t> suffix(children.size(), 0);  // 0: the component is unique
-  for (std::size_t begin = 0; begin < order.size();) {
-    std::size_t end = begin + 1;
-    while (end < order.size() && components[order[end]] == components[order[begin]]) ++end;
-    if (end - begin > 1) {
-      for (std::size_t k = begin; k < end; ++k) suffix[order[k]] = k - begin + 1;
-    }
-    begin = end;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    auto& [total, seen] = uses[components[i]];
+    if (total > 1) suffix[i] = ++seen;
   }
   for (std::size_t i = 0; i < children.size(); ++i) {
     std::string& path = children[i].path;
@@ -302,7 +297,7 @@ TreeNode* TreeBuilder::build_element(const XMLElement* e, const ElementType& ele
   const std::string name(name_attr != nullptr && *name_attr != '\0' ? std::string_view(name_attr) : type);
   std::unique_ptr<TreeNode> node;
   try {
-    node = factory_.builders_.find(type)->second(name, config);
+    node = (*factory_.builder(type))(name, config);
   } catch (const LoadError&) {
     throw;
   } catch (const script::ScriptError& err) {
