@@ -129,20 +129,32 @@ std::string_view TreeBuilder::component_of(const XMLElement* e, const ElementTyp
 
 std::vector<TreeBuilder::Child> TreeBuilder::children_of(const XMLElement* e, const Scope& scope,
                                                          const std::string& parent_path) const {
+  const std::size_t n = count_children(e);
   std::vector<Child> children;
   std::vector<std::string_view> components;
+  children.reserve(n);
+  components.reserve(n);
   for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
     children.push_back(Child{c, type_of(c, scope), {}});
     components.push_back(component_of(c, children.back().type));
   }
   // Siblings sharing a component get "#1", "#2", ... in document order.
-  std::unordered_map<std::string_view, std::pair<std::size_t, std::size_t>> uses;  // component -> total, seen
-  uses.reserve(components.size());
-  for (const auto c : components) ++uses[c].first;
-  std::vector<std::size_t> suffix(children.size(), 0);  // 0: the component is unique
-  for (std::size_t i = 0; i < children.size(); ++i) {
-    auto& [total, seen] = uses[components[i]];
-    if (total > 1) suffix[i] = ++seen;
+  std::vector<std::size_t> suffix(n, 0);  // 0: the component is unique
+  if (n > 1) {
+    struct Uses {
+      std::size_t total = 0;
+      std::size_t seen = 0;
+    };
+    std::unordered_map<std::string_view, Uses> uses;
+    uses.reserve(n);
+    std::vector<Uses*> of_child(n);  // element references survive rehashing
+    for (std::size_t i = 0; i < n; ++i) {
+      of_child[i] = &uses[components[i]];
+      ++of_child[i]->total;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (of_child[i]->total > 1) suffix[i] = ++of_child[i]->seen;
+    }
   }
   for (std::size_t i = 0; i < children.size(); ++i) {
     std::string& path = children[i].path;
