@@ -36,7 +36,8 @@ struct BenchDatabase {
 std::vector<std::string> node_paths() {
   std::vector<std::string> paths;
   for (int object = 1; object <= 3; ++object) {
-    for (const char* leaf : {"CoarseReach", "InitialPushPose", "PushStage1", "PushStage2", "Relocalise", "PushStage3"}) {
+    for (const char* leaf :
+         {"CoarseReach", "InitialPushPose", "PushStage1", "PushStage2", "Relocalise", "PushStage3"}) {
       paths.push_back(fmt::format("BoxPacking/PushToPose#{}/{}", object, leaf));
     }
   }

@@ -17,8 +17,8 @@ namespace c2f::db {
 struct TrialTree {
   std::int64_t trial_id = 0;
   std::int64_t run_id = 0;
-  std::string tree_file;  ///< as the run recorded it ("" when none)
-  std::string tree_xml;   ///< the file's text when the run started ("" when not recorded)
+  std::string tree_file;           ///< as the run recorded it ("" when none)
+  std::string tree_xml;            ///< the file's text when the run started ("" when not recorded)
   std::int64_t started_at_us = 0;  ///< the run's start, µs since the Unix epoch (0 if unknown)
 };
 

@@ -28,9 +28,10 @@ std::string describe(sqlite3* connection, int code) {
 [[noreturn]] void fail_sqlite(const std::string& path, sqlite3* connection, int code, const char* doing) {
   const int primary = code & 0xff;
   if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) {
-    throw DbError(fmt::format("{}: the database is locked by another process (while {}); try again when it "
-                              "has finished",
-                              path, doing));
+    throw DbError(
+        fmt::format("{}: the database is locked by another process (while {}); try again when it "
+                    "has finished",
+                    path, doing));
   }
   if (primary == SQLITE_NOTADB) throw DbError(fmt::format("{}: not a c2f trial database (not SQLite)", path));
   if (primary == SQLITE_READONLY) throw DbError(fmt::format("{}: the database file is read-only", path));
@@ -157,8 +158,8 @@ Database Database::open(const std::string& path, OpenMode mode, const OpenOption
   const int latest = latest_schema_version();
   const bool empty = found.application_id == 0 && found.user_version == 0 && found.object_count == 0;
   if (!empty && found.application_id != kApplicationId) {
-    throw DbError(fmt::format("{}: not a c2f trial database (SQLite application_id {:#x}, {} schema objects)",
-                              path, static_cast<unsigned>(found.application_id), found.object_count));
+    throw DbError(fmt::format("{}: not a c2f trial database (SQLite application_id {:#x}, {} schema objects)", path,
+                              static_cast<unsigned>(found.application_id), found.object_count));
   }
   if (found.user_version > latest) {
     throw DbError(fmt::format("{}: written by a newer c2f (schema version {}; this build knows up to {})", path,

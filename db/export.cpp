@@ -34,9 +34,9 @@ std::string select_sql(const std::string& table) {
 }  // namespace
 
 const std::vector<std::string>& exportable_tables() {
-  static const std::vector<std::string> tables{"runs",    "trials",        "transitions",   "skill_events",
-                                               "localisations", "samples", "trial_objects", "table2", "table3",
-                                               "table2_by_run", "table3_by_run"};
+  static const std::vector<std::string> tables{"runs",          "trials",        "transitions",   "skill_events",
+                                               "localisations", "samples",       "trial_objects", "table2",
+                                               "table3",        "table2_by_run", "table3_by_run"};
   return tables;
 }
 

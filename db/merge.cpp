@@ -74,9 +74,10 @@ std::vector<TableCopy> children_of(Database& database, const std::string& parent
   while (tables.step()) {
     const std::string table = tables.column_text(0);
     if (table == except || table == parent) continue;
-    Statement keys = database.prepare(fmt::format("SELECT \"from\" FROM pragma_foreign_key_list('{}') WHERE \"table\" = "
-                                                  "'{}'",
-                                                  table, parent));
+    Statement keys =
+        database.prepare(fmt::format("SELECT \"from\" FROM pragma_foreign_key_list('{}') WHERE \"table\" = "
+                                     "'{}'",
+                                     table, parent));
     if (keys.step()) {
       const std::string key = keys.column_text(0);
       children.push_back({table, key, table_columns(database, table, {key})});
@@ -207,7 +208,8 @@ std::string sweep_difference(const SourceRun& a, const SourceRun& b) {
   if (a.sweep_command != b.sweep_command) {
     return fmt::format("the command differs (`{}` vs `{}`)", a.sweep_command, b.sweep_command);
   }
-  if (a.shard_count != b.shard_count) return fmt::format("the shard count differs ({} vs {})", *a.shard_count, *b.shard_count);
+  if (a.shard_count != b.shard_count)
+    return fmt::format("the shard count differs ({} vs {})", *a.shard_count, *b.shard_count);
   if (a.trees_hash != b.trees_hash) return fmt::format("the trees differ (hash {} vs {})", a.trees_hash, b.trees_hash);
   if (a.scene_xml != b.scene_xml) {
     return fmt::format("the scene differs (hash {} vs {})", scene_digest(a.scene_xml), scene_digest(b.scene_xml));
@@ -262,9 +264,10 @@ MergeReport merge_databases(const std::string& out_path, const std::vector<std::
                                   shard_text(r), r.id, shard_text(*reference), sources[reference->source].path, why));
       }
       if (r.status != "finished") {
-        throw DbError(fmt::format("{}: shard {} (run {}) is unfinished (status {}); continue it with `{} --resume` "
-                                  "before merging",
-                                  sources[s].path, shard_text(r), r.id, r.status, r.command));
+        throw DbError(
+            fmt::format("{}: shard {} (run {}) is unfinished (status {}); continue it with `{} --resume` "
+                        "before merging",
+                        sources[s].path, shard_text(r), r.id, r.status, r.command));
       }
       sweep.push_back(&r);
     }
@@ -279,8 +282,8 @@ MergeReport merge_databases(const std::string& out_path, const std::vector<std::
         continue;
       }
       if (const std::string why = sweep_difference(*reference, r); !why.empty()) {
-        throw DbError(fmt::format("{}: shard {} (run {}) of this sweep, already in OUT, disagrees with {}: {}", out_path,
-                                  shard_text(r), r.id, sources[reference->source].path, why));
+        throw DbError(fmt::format("{}: shard {} (run {}) of this sweep, already in OUT, disagrees with {}: {}",
+                                  out_path, shard_text(r), r.id, sources[reference->source].path, why));
       }
       sweep.push_back(&r);
     }
@@ -294,9 +297,10 @@ MergeReport merge_databases(const std::string& out_path, const std::vector<std::
     }
   }
   if (out_exists && fs::exists(out_path + "-wal", error) && fs::file_size(out_path + "-wal", error) > 0) {
-    throw DbError(fmt::format("{}: has a write-ahead log with frames (open in another process, or not closed cleanly: "
-                              "`c2f db migrate --db {}` checkpoints it); not replacing it",
-                              out_path, out_path));
+    throw DbError(
+        fmt::format("{}: has a write-ahead log with frames (open in another process, or not closed cleanly: "
+                    "`c2f db migrate --db {}` checkpoints it); not replacing it",
+                    out_path, out_path));
   }
 
   TemporaryFile tmp{fmt::format("{}.merge-{}.tmp", out_path, ::getpid())};
@@ -364,7 +368,8 @@ MergeReport merge_databases(const std::string& out_path, const std::vector<std::
     }
     transaction.commit();
     const std::string integrity = out.integrity_check();
-    if (integrity != "ok") throw DbError(fmt::format("{}: integrity check of the merged file failed: {}", tmp.path, integrity));
+    if (integrity != "ok")
+      throw DbError(fmt::format("{}: integrity check of the merged file failed: {}", tmp.path, integrity));
     if (!out.query_text("PRAGMA foreign_key_check").empty()) {
       throw DbError(fmt::format("{}: foreign key check of the merged file failed", tmp.path));
     }

@@ -32,10 +32,10 @@ namespace c2f::db {
 
 struct MergeReport {
   std::string out_path;
-  std::int64_t runs_copied = 0;    ///< runs from the inputs
-  std::int64_t trials_copied = 0;  ///< trials from the inputs
-  std::int64_t runs_total = 0;     ///< runs in OUT afterwards
-  std::int64_t trials_total = 0;   ///< trials in OUT afterwards
+  std::int64_t runs_copied = 0;              ///< runs from the inputs
+  std::int64_t trials_copied = 0;            ///< trials from the inputs
+  std::int64_t runs_total = 0;               ///< runs in OUT afterwards
+  std::int64_t trials_total = 0;             ///< trials in OUT afterwards
   std::optional<std::string> sweep_command;  ///< the inputs' sweep, if they held shards
   int shard_count = 0;
   std::vector<int> shards;  ///< the sweep's shards in OUT afterwards, ascending

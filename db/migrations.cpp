@@ -23,8 +23,8 @@ std::vector<Migration> parse_migrations(std::string_view sql_text) {
       int version = 0;
       const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), version);
       if (error != std::errc{} || static_cast<std::size_t>(version) != steps.size() + 1) {
-        throw DbError(fmt::format("schema.sql:{}: migration marker '{}' is not version {}", line_number, line,
-                                  steps.size() + 1));
+        throw DbError(
+            fmt::format("schema.sql:{}: migration marker '{}' is not version {}", line_number, line, steps.size() + 1));
       }
       (void)end;
       steps.push_back({version, {}});

@@ -102,10 +102,10 @@ std::vector<TrialRow> list_trials(Database& database, const TrialFilter& filter)
   if (filter.status && !parse_trial_status(*filter.status)) {
     throw DbError(fmt::format("--status '{}': expected success, failure, fault or aborted", *filter.status));
   }
-  Statement select = database.prepare(fmt::format(
-      "SELECT {} FROM trials WHERE (?1 IS NULL OR run_id = ?1) AND (?2 IS NULL OR object = ?2) "
-      "AND (?3 IS NULL OR method = ?3) AND (?4 IS NULL OR status = ?4) ORDER BY id",
-      kTrialColumns));
+  Statement select = database.prepare(
+      fmt::format("SELECT {} FROM trials WHERE (?1 IS NULL OR run_id = ?1) AND (?2 IS NULL OR object = ?2) "
+                  "AND (?3 IS NULL OR method = ?3) AND (?4 IS NULL OR status = ?4) ORDER BY id",
+                  kTrialColumns));
   select.bind(1, filter.run_id).bind(2, filter.object).bind(3, filter.method).bind(4, filter.status);
   std::vector<TrialRow> trials;
   while (select.step()) trials.push_back(read_trial(select));

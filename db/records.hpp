@@ -32,9 +32,9 @@ struct RunInfo {
 
 /// What is known about a trial before it runs.
 struct TrialInfo {
-  int trial_index = -1;      ///< unique within its run; < 0: the run's next free index
-  std::string method;        ///< coarse | single | multi | task | ...
-  std::string object;        ///< catalogue name
+  int trial_index = -1;                  ///< unique within its run; < 0: the run's next free index
+  std::string method;                    ///< coarse | single | multi | task | ...
+  std::string object;                    ///< catalogue name
   std::optional<int> position_index;     ///< the protocol's initial position, if any
   std::optional<int> orientation_index;  ///< the protocol's initial orientation, if any
   std::optional<std::int64_t> seed;
@@ -55,9 +55,9 @@ struct TrialResult {
   std::optional<PlanarPoseMm> final_pose;  ///< ground truth in sim, tracked on a real robot
   std::optional<double> error_x_mm;        ///< signed, final − target
   std::optional<double> error_y_mm;
-  std::optional<double> error_theta_deg;   ///< modulo symmetry; nullopt where undefined
+  std::optional<double> error_theta_deg;  ///< modulo symmetry; nullopt where undefined
   TrialStatus status = TrialStatus::kSuccess;
-  std::string reason;                      ///< why it failed / faulted; may be empty
+  std::string reason;  ///< why it failed / faulted; may be empty
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   std::int64_t ticks = 0;
@@ -66,16 +66,16 @@ struct TrialResult {
 
 /// One object of a trial (table trial_objects): a multi-object task has one per scene object.
 struct ObjectResult {
-  int index = 0;      ///< the scene's <Object> order, 0-based
-  std::string name;   ///< instance name
-  std::string type;   ///< catalogue name
+  int index = 0;                                      ///< the scene's <Object> order, 0-based
+  std::string name;                                   ///< instance name
+  std::string type;                                   ///< catalogue name
   std::vector<std::pair<double, double>> outline_mm;  ///< object frame, counter-clockwise
   std::optional<PlanarPoseMm> initial;
   std::optional<PlanarPoseMm> target;
   std::optional<PlanarPoseMm> final_pose;
   std::optional<double> error_x_mm, error_y_mm, error_theta_deg;  ///< final − target
-  std::optional<bool> inside_box;    ///< nullopt: the scene has no box
-  std::optional<std::string> moved_by;  ///< subtree path whose pushes moved it most
+  std::optional<bool> inside_box;                                 ///< nullopt: the scene has no box
+  std::optional<std::string> moved_by;                            ///< subtree path whose pushes moved it most
 };
 
 /// One status change of one tree node (the engine's Transition, with statuses as names).
@@ -90,8 +90,8 @@ struct TransitionRow {
 
 /// One execution of a skill, from its start to its end.
 struct SkillEvent {
-  std::string path;   ///< the node's full path
-  std::string skill;  ///< node type id
+  std::string path;          ///< the node's full path
+  std::string skill;         ///< node type id
   std::optional<int> stage;  ///< 1..3 for the pushing stages
   double start_time_s = 0.0;
   std::optional<double> end_time_s;  ///< nullopt if still running when the trial ended

@@ -7,8 +7,8 @@
 namespace c2f::db {
 
 Statement::Statement(sqlite3* connection, std::string_view sql) : connection_(connection) {
-  const int code = sqlite3_prepare_v3(connection, sql.data(), static_cast<int>(sql.size()),
-                                      SQLITE_PREPARE_PERSISTENT, &statement_, nullptr);
+  const int code = sqlite3_prepare_v3(connection, sql.data(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT,
+                                      &statement_, nullptr);
   if (code != SQLITE_OK) {
     throw DbError(fmt::format("cannot prepare SQL ({}): {}", sqlite3_errmsg(connection), sql));
   }
@@ -17,8 +17,7 @@ Statement::Statement(sqlite3* connection, std::string_view sql) : connection_(co
 Statement::~Statement() { sqlite3_finalize(statement_); }
 
 Statement::Statement(Statement&& other) noexcept
-    : connection_(std::exchange(other.connection_, nullptr)),
-      statement_(std::exchange(other.statement_, nullptr)) {}
+    : connection_(std::exchange(other.connection_, nullptr)), statement_(std::exchange(other.statement_, nullptr)) {}
 
 Statement& Statement::operator=(Statement&& other) noexcept {
   if (this != &other) {
@@ -31,8 +30,8 @@ Statement& Statement::operator=(Statement&& other) noexcept {
 
 void Statement::fail(int code, const char* what) const {
   const char* sql = statement_ ? sqlite3_sql(statement_) : "";
-  throw DbError(fmt::format("{} failed ({}: {}): {}", what, sqlite3_errstr(code),
-                            sqlite3_errmsg(connection_), sql ? sql : ""));
+  throw DbError(
+      fmt::format("{} failed ({}: {}): {}", what, sqlite3_errstr(code), sqlite3_errmsg(connection_), sql ? sql : ""));
 }
 
 Statement& Statement::bind(int index, double value) {
@@ -46,8 +45,7 @@ Statement& Statement::bind(int index, std::int64_t value) {
 }
 
 Statement& Statement::bind(int index, std::string_view value) {
-  const int code = sqlite3_bind_text64(statement_, index, value.data(), value.size(), SQLITE_TRANSIENT,
-                                       SQLITE_UTF8);
+  const int code = sqlite3_bind_text64(statement_, index, value.data(), value.size(), SQLITE_TRANSIENT, SQLITE_UTF8);
   if (code != SQLITE_OK) fail(code, "bind");
   return *this;
 }

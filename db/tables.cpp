@@ -152,8 +152,7 @@ std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<
                        format_mean_std(other->x_mm), format_mean_std(other->y_mm), cell(other->theta_deg)});
     }
   }
-  return "Table II. Mean and standard deviation of pose absolute error in the coarse phase\n" +
-         layout_columns(cells);
+  return "Table II. Mean and standard deviation of pose absolute error in the coarse phase\n" + layout_columns(cells);
 }
 
 namespace {
@@ -169,36 +168,37 @@ std::string format_table3_with_vision(const std::vector<Table3Row>& rows, const 
   const auto y = [](const MethodErrors& e) { return std::optional<MeanStd>(e.y_mm); };
   const auto theta = [](const MethodErrors& e) { return e.theta_deg; };
   const auto row_cells = [&](const std::string& label, const Table3Row& row) {
-    return std::vector<std::string>{
-        label,
-        fmt::format("{}/{}/{}", count(row.single), count(row.vision), count(row.multi)),
-        method_cell(row.single, x),
-        method_cell(row.vision, x),
-        method_cell(row.multi, x),
-        format_p_value(p_of(row.x_test, one_sided)),
-        format_p_value(p_of(row.vision_x_test, one_sided)),
-        method_cell(row.single, y),
-        method_cell(row.vision, y),
-        method_cell(row.multi, y),
-        format_p_value(p_of(row.y_test, one_sided)),
-        format_p_value(p_of(row.vision_y_test, one_sided)),
-        method_cell(row.single, theta),
-        method_cell(row.vision, theta),
-        method_cell(row.multi, theta)};
+    return std::vector<std::string>{label,
+                                    fmt::format("{}/{}/{}", count(row.single), count(row.vision), count(row.multi)),
+                                    method_cell(row.single, x),
+                                    method_cell(row.vision, x),
+                                    method_cell(row.multi, x),
+                                    format_p_value(p_of(row.x_test, one_sided)),
+                                    format_p_value(p_of(row.vision_x_test, one_sided)),
+                                    method_cell(row.single, y),
+                                    method_cell(row.vision, y),
+                                    method_cell(row.multi, y),
+                                    format_p_value(p_of(row.y_test, one_sided)),
+                                    format_p_value(p_of(row.vision_y_test, one_sided)),
+                                    method_cell(row.single, theta),
+                                    method_cell(row.vision, theta),
+                                    method_cell(row.multi, theta)};
   };
-  std::vector<std::vector<std::string>> cells{
-      {"", "", "x error (mm)", "", "", "", "", "y error (mm)", "", "", "", "", "θ (degrees)", "", ""},
-      {"Object", "n (s/v/m)", "Single-stage", "Vision-only", "Multi-stage", "p (s/m)", "p (v/m)", "Single-stage",
-       "Vision-only", "Multi-stage", "p (s/m)", "p (v/m)", "Single-stage", "Vision-only", "Multi-stage"}};
+  std::vector<std::vector<std::string>> cells{{"", "", "x error (mm)", "", "", "", "", "y error (mm)", "", "", "", "",
+                                               "θ (degrees)", "", ""},
+                                              {"Object", "n (s/v/m)", "Single-stage", "Vision-only", "Multi-stage",
+                                               "p (s/m)", "p (v/m)", "Single-stage", "Vision-only", "Multi-stage",
+                                               "p (s/m)", "p (v/m)", "Single-stage", "Vision-only", "Multi-stage"}};
   for (const Table3Row& row : rows) {
     cells.push_back(row_cells(row.object, row));
     if (const Table3Row* other = find_object(reference, row.object)) {
       cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
     }
   }
-  return fmt::format("Table III. Mean and standard deviation of pose absolute error in the fine phase "
-                     "(p: Welch's t-test, {}; s/m single vs multi, v/m vision-only vs multi)\n",
-                     one_sided ? "one-sided, multi-stage error smaller" : "two-sided") +
+  return fmt::format(
+             "Table III. Mean and standard deviation of pose absolute error in the fine phase "
+             "(p: Welch's t-test, {}; s/m single vs multi, v/m vision-only vs multi)\n",
+             one_sided ? "one-sided, multi-stage error smaller" : "two-sided") +
          layout_columns(cells);
 }
 }  // namespace
@@ -230,25 +230,25 @@ std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<
   if (std::any_of(rows.begin(), rows.end(), [](const Table3Row& r) { return r.vision.has_value(); })) {
     return format_table3_with_vision(rows, reference, reference_label, one_sided);
   }
-  std::vector<std::vector<std::string>> cells{
-      {"", "", "x error (mm)", "", "", "y error (mm)", "", "", "θ (degrees)", ""},
-      {"Object", "n (s/m)", "Single-stage", "Multi-stage", "p-value", "Single-stage", "Multi-stage", "p-value",
-       "Single-stage", "Multi-stage"}};
+  std::vector<std::vector<std::string>> cells{{"", "", "x error (mm)", "", "", "y error (mm)", "", "", "θ (degrees)",
+                                               ""},
+                                              {"Object", "n (s/m)", "Single-stage", "Multi-stage", "p-value",
+                                               "Single-stage", "Multi-stage", "p-value", "Single-stage",
+                                               "Multi-stage"}};
   for (const Table3Row& row : rows) {
     cells.push_back(row_cells(row.object, row));
     if (const Table3Row* other = find_object(reference, row.object)) {
       cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
     }
   }
-  return fmt::format("Table III. Mean and standard deviation of pose absolute error in the fine phase "
-                     "(p: Welch's t-test, {})\n",
-                     one_sided ? "one-sided, multi-stage error smaller" : "two-sided") +
+  return fmt::format(
+             "Table III. Mean and standard deviation of pose absolute error in the fine phase "
+             "(p: Welch's t-test, {})\n",
+             one_sided ? "one-sided, multi-stage error smaller" : "two-sided") +
          layout_columns(cells);
 }
 
-nlohmann::json to_json(const MeanStd& value) {
-  return {{"n", value.n}, {"mean", value.mean}, {"std", value.std}};
-}
+nlohmann::json to_json(const MeanStd& value) { return {{"n", value.n}, {"mean", value.mean}, {"std", value.std}}; }
 
 nlohmann::json to_json(const Table2Row& row) {
   return {{"object", row.object},
@@ -266,11 +266,16 @@ nlohmann::json to_json(const Table3Row& row) {
   };
   const auto test = [](const std::optional<WelchResult>& result) -> nlohmann::json {
     if (!result) return nullptr;
-    return {{"t", result->t}, {"dof", result->dof}, {"p_two_sided", result->p_two_sided},
+    return {{"t", result->t},
+            {"dof", result->dof},
+            {"p_two_sided", result->p_two_sided},
             {"p_single_greater", result->p_a_greater}};
   };
-  nlohmann::json out{{"object", row.object}, {"single", method(row.single)}, {"multi", method(row.multi)},
-                     {"x_test", test(row.x_test)}, {"y_test", test(row.y_test)}};
+  nlohmann::json out{{"object", row.object},
+                     {"single", method(row.single)},
+                     {"multi", method(row.multi)},
+                     {"x_test", test(row.x_test)},
+                     {"y_test", test(row.y_test)}};
   if (row.vision) {
     out["vision"] = method(row.vision);
     out["vision_x_test"] = test(row.vision_x_test);

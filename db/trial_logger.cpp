@@ -76,8 +76,10 @@ TrialLogger::TrialLogger(Database& database, const RunInfo& run) : database_(&da
   insert.bind(5, run.scene_xml).bind(6, run.backend).bind(7, run.seed);
   insert.bind(8, run.version.empty() ? std::string(C2F_DB_VERSION) : run.version);
   insert.bind(9, run.started_at.empty() ? utc_now_iso8601() : run.started_at);
-  if (run.realism.empty()) insert.bind_null(10);
-  else insert.bind(10, run.realism);
+  if (run.realism.empty())
+    insert.bind_null(10);
+  else
+    insert.bind(10, run.realism);
   insert.run();
   run_id_ = sqlite3_last_insert_rowid(database.handle());
   prepare_statements();
@@ -121,11 +123,12 @@ void TrialLogger::prepare_statements() {
       "object_outline, initial_x_mm, initial_y_mm, initial_theta_deg, target_x_mm, target_y_mm, target_theta_deg, "
       "final_x_mm, final_y_mm, final_theta_deg, error_x_mm, error_y_mm, error_theta_deg, status, reason, "
       "sim_time_s, wall_time_s, ticks, pushes) VALUES (?1, CASE WHEN ?2 >= 0 THEN ?2 ELSE (SELECT "
-      "COALESCE(MAX(trial_index), -1) + 1 FROM trials WHERE run_id = ?1) END, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
+      "COALESCE(MAX(trial_index), -1) + 1 FROM trials WHERE run_id = ?1) END, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
+      "?12, ?13, "
       "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26)"));
-  statements_.push_back(database_->prepare(
-      "INSERT INTO transitions (trial_id, seq, time_s, uid, path, type, previous, current) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)"));
+  statements_.push_back(
+      database_->prepare("INSERT INTO transitions (trial_id, seq, time_s, uid, path, type, previous, current) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)"));
   statements_.push_back(database_->prepare(
       "INSERT INTO skill_events (trial_id, seq, path, skill, stage, start_time_s, end_time_s, result, details) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)"));
@@ -164,11 +167,17 @@ void TrialLogger::begin_trial(const TrialInfo& info) {
 }
 
 void TrialLogger::log_transition(const TransitionRow& row) {
-  if (trial_open_) buffer_.transitions.push_back(row); else ++dropped_rows_;
+  if (trial_open_)
+    buffer_.transitions.push_back(row);
+  else
+    ++dropped_rows_;
 }
 
 void TrialLogger::log_transition(TransitionRow&& row) {
-  if (trial_open_) buffer_.transitions.push_back(std::move(row)); else ++dropped_rows_;
+  if (trial_open_)
+    buffer_.transitions.push_back(std::move(row));
+  else
+    ++dropped_rows_;
 }
 
 void TrialLogger::log_skill_event(const SkillEvent& event) {
@@ -177,22 +186,34 @@ void TrialLogger::log_skill_event(const SkillEvent& event) {
     throw DbError(fmt::format("skill event of {}: result '{}' is not success, failure, halted, fault or running",
                               event.path, event.result));
   }
-  if (trial_open_) buffer_.skill_events.push_back(event); else ++dropped_rows_;
+  if (trial_open_)
+    buffer_.skill_events.push_back(event);
+  else
+    ++dropped_rows_;
 }
 
 void TrialLogger::log_localisation(const Localisation& localisation) {
   if (localisation.kind != "coarse" && localisation.kind != "relocalise") {
     throw DbError(fmt::format("localisation kind '{}' is not coarse or relocalise", localisation.kind));
   }
-  if (trial_open_) buffer_.localisations.push_back(localisation); else ++dropped_rows_;
+  if (trial_open_)
+    buffer_.localisations.push_back(localisation);
+  else
+    ++dropped_rows_;
 }
 
 void TrialLogger::log_sample(const Sample& sample) {
-  if (trial_open_) buffer_.samples.push_back(sample); else ++dropped_rows_;
+  if (trial_open_)
+    buffer_.samples.push_back(sample);
+  else
+    ++dropped_rows_;
 }
 
 void TrialLogger::log_object_result(const ObjectResult& object) {
-  if (trial_open_) buffer_.objects.push_back(object); else ++dropped_rows_;
+  if (trial_open_)
+    buffer_.objects.push_back(object);
+  else
+    ++dropped_rows_;
 }
 
 void TrialLogger::discard_trial() {
@@ -221,7 +242,10 @@ std::int64_t TrialLogger::write_buffer(const TrialResult& result) {
   trial.bind(1, run_id_).bind(2, info.trial_index).bind(3, info.method).bind(4, info.object);
   trial.bind(5, info.position_index).bind(6, info.orientation_index).bind(7, info.seed);
   const std::string outline = outline_json(info.outline_mm);
-  if (outline.empty()) trial.bind_null(8); else trial.bind(8, outline);
+  if (outline.empty())
+    trial.bind_null(8);
+  else
+    trial.bind(8, outline);
   bind_pose(trial, 9, info.initial);
   bind_pose(trial, 12, info.target);
   bind_pose(trial, 15, result.final_pose);
@@ -269,13 +293,22 @@ std::int64_t TrialLogger::write_buffer(const TrialResult& result) {
   for (const ObjectResult& row : buffer_.objects) {
     object.bind(1, trial_id).bind(2, row.index).bind(3, row.name).bind(4, row.type);
     const std::string outline_text = outline_json(row.outline_mm);
-    if (outline_text.empty()) object.bind_null(5); else object.bind(5, outline_text);
+    if (outline_text.empty())
+      object.bind_null(5);
+    else
+      object.bind(5, outline_text);
     bind_pose(object, 6, row.initial);
     bind_pose(object, 9, row.target);
     bind_pose(object, 12, row.final_pose);
     object.bind(15, row.error_x_mm).bind(16, row.error_y_mm).bind(17, row.error_theta_deg);
-    if (row.inside_box) object.bind(18, *row.inside_box ? 1 : 0); else object.bind_null(18);
-    if (row.moved_by) object.bind(19, *row.moved_by); else object.bind_null(19);
+    if (row.inside_box)
+      object.bind(18, *row.inside_box ? 1 : 0);
+    else
+      object.bind_null(18);
+    if (row.moved_by)
+      object.bind(19, *row.moved_by);
+    else
+      object.bind_null(19);
     object.run();
   }
   return trial_id;

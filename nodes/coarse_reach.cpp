@@ -1,8 +1,8 @@
 #include "nodes/coarse_reach.hpp"
 
+#include <fmt/format.h>
 #include <cmath>
 #include <limits>
-#include <fmt/format.h>
 
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
@@ -32,9 +32,12 @@ std::string position_mm(const geometry::Pose4& p) {
 }  // namespace
 
 bt::PortsList CoarseReach::provided_ports() {
-  return {bt::input_port<geometry::Pose4>("look_from", "{look_from}", "Where the camera first looks from \"x;y;z;r\" (mm, deg); unset: from where the arm is"),
+  return {bt::input_port<geometry::Pose4>(
+              "look_from", "{look_from}",
+              "Where the camera first looks from \"x;y;z;r\" (mm, deg); unset: from where the arm is"),
           bt::input_port<std::string>("vision", "geometric", "Localisation: geometric | learned"),
-          bt::input_port<std::string>("near", "", "Where the object should be, \"x;y\" (mm); empty: the only object in view"),
+          bt::input_port<std::string>("near", "",
+                                      "Where the object should be, \"x;y\" (mm); empty: the only object in view"),
           bt::input_port<double>("near_radius_mm", 60.0, "How far from near its centre may be (mm)"),
           bt::input_port<std::string>("expected_size_mm", "", "Expected rectangle \"length;width\" (mm); empty: any"),
           bt::input_port<int>("expected_faces", -1, "Expected flat faces (0 round, 3..); -1: any"),
@@ -47,7 +50,8 @@ bt::PortsList CoarseReach::provided_ports() {
 }
 
 bt::NodeStatus CoarseReach::move_above(const Eigen::Vector2d& p, double z_m, Phase next) {
-  motion_ = WaypointMotion({flange_above(robot().camera_calibration(), p, z_m, robot().end_effector_pose().r_rad)}, 0.2);
+  motion_ =
+      WaypointMotion({flange_above(robot().camera_calibration(), p, z_m, robot().end_effector_pose().r_rad)}, 0.2);
   phase_ = next;
   if (motion_.update(robot()) == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
   return bt::NodeStatus::kRunning;
@@ -135,8 +139,7 @@ bt::NodeStatus CoarseReach::running() {
   const double size_px = seen.object->apparent_size_px;
   const double z_cam = camera_height_m(robot().camera_calibration(), robot().end_effector_pose());
   switch (phase_) {
-    case Phase::kToLookFrom:
-      return move_above(obs->pose.position(), look_z_m_, Phase::kAboveHigh);
+    case Phase::kToLookFrom: return move_above(obs->pose.position(), look_z_m_, Phase::kAboveHigh);
     case Phase::kAboveHigh:
       views_.push_back({z_cam, size_px});
       return move_above(obs->pose.position(), bottleneck_z_m_, Phase::kAboveLow);
@@ -175,11 +178,12 @@ bt::NodeStatus CoarseReach::running() {
       set_output("object_pose", obs->pose);
       set_output("object_size", size);
       emit_localisation("coarse", obs->pose, size.length_m, size.width_m);
-      return succeed(fmt::format("object at {} size {}{}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
-                                 bt::StringConverter<ObjectSize>::to_string(size),
-                                 border_moves_ == 0 ? ""
-                                                    : fmt::format(" (after {} move(s) toward it: cut by the image border)",
-                                                                  border_moves_)));
+      return succeed(
+          fmt::format("object at {} size {}{}", bt::StringConverter<geometry::Pose2>::to_string(obs->pose),
+                      bt::StringConverter<ObjectSize>::to_string(size),
+                      border_moves_ == 0
+                          ? ""
+                          : fmt::format(" (after {} move(s) toward it: cut by the image border)", border_moves_)));
     }
   }
   return fail("unreachable phase");

@@ -65,8 +65,7 @@ FaceApproach::State FaceApproach::update(robot::Robot& robot) {
       if (robot.is_moving()) return State::kMoving;
       phase_ = Phase::kDone;
       return State::kInContact;
-    case Phase::kDone:
-      return State::kInContact;
+    case Phase::kDone: return State::kInContact;
   }
   return State::kFailed;
 }

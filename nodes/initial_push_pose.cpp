@@ -38,12 +38,9 @@ bt::NodeStatus InitialPushPose::start() {
 
 bt::NodeStatus InitialPushPose::running() {
   switch (approach_.update(robot())) {
-    case FaceApproach::State::kMoving:
-      return bt::NodeStatus::kRunning;
-    case FaceApproach::State::kFailed:
-      return fail(approach_.failure());
-    case FaceApproach::State::kInContact:
-      break;
+    case FaceApproach::State::kMoving: return bt::NodeStatus::kRunning;
+    case FaceApproach::State::kFailed: return fail(approach_.failure());
+    case FaceApproach::State::kInContact: break;
   }
   const geometry::Pose4 p = robot().end_effector_pose();
   set_output("push_pose", p);

@@ -2,8 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 
 namespace c2f::nodes {
 
@@ -43,7 +43,8 @@ LearnedCoarseLoop::State LearnedCoarseLoop::update(robot::Robot& robot) {
   if (!failure_.empty()) return State::kFailed;
   const WaypointMotion::State s = motion_.update(robot);
   if (s == WaypointMotion::State::kRefused) {
-    return failed(fmt::format("move refused during the {}: {}", perception::phase_name(moving_for_), motion_.refusal()));
+    return failed(
+        fmt::format("move refused during the {}: {}", perception::phase_name(moving_for_), motion_.refusal()));
   }
   if (s == WaypointMotion::State::kMoving) return State::kMoving;
   if (finishing_) return State::kDone;
@@ -63,7 +64,8 @@ LearnedCoarseLoop::State LearnedCoarseLoop::update(robot::Robot& robot) {
   motion_ = WaypointMotion({step.target}, kStepSpeed_m_s);
   // Start the move now so a refusal is reported at this tick, as the geometric path does.
   if (motion_.update(robot) == WaypointMotion::State::kRefused) {
-    return failed(fmt::format("move refused during the {}: {}", perception::phase_name(moving_for_), motion_.refusal()));
+    return failed(
+        fmt::format("move refused during the {}: {}", perception::phase_name(moving_for_), motion_.refusal()));
   }
   return State::kMoving;
 }

@@ -13,12 +13,9 @@ bt::NodeStatus follow(WaypointMotion& motion, robot::Robot& robot, SkillNode& no
                       const std::function<bt::NodeStatus(const std::string&)>& fail) {
   (void)node;
   switch (motion.update(robot)) {
-    case WaypointMotion::State::kMoving:
-      return bt::NodeStatus::kRunning;
-    case WaypointMotion::State::kDone:
-      return bt::NodeStatus::kSuccess;
-    case WaypointMotion::State::kRefused:
-      break;
+    case WaypointMotion::State::kMoving: return bt::NodeStatus::kRunning;
+    case WaypointMotion::State::kDone: return bt::NodeStatus::kSuccess;
+    case WaypointMotion::State::kRefused: break;
   }
   return fail("move refused: " + motion.refusal());
 }

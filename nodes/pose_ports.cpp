@@ -55,7 +55,8 @@ std::string StringConverter<geometry::Pose4>::to_string(const geometry::Pose4& p
 
 nodes::ObjectSize StringConverter<nodes::ObjectSize>::parse(std::string_view text) {
   const bool with_faces = split_semicolons(text).size() == 4;
-  const auto v = numbers(text, with_faces ? 4 : 3, with_faces ? "length_mm;width_mm;height_mm;faces" : "length_mm;width_mm;height_mm");
+  const auto v = numbers(text, with_faces ? 4 : 3,
+                         with_faces ? "length_mm;width_mm;height_mm;faces" : "length_mm;width_mm;height_mm");
   for (int i = 0; i < 3; ++i) {
     if (!(v[i] > 0)) throw ConversionError(fmt::format("object size '{}': every extent must be > 0 mm", text));
   }

@@ -7,9 +7,9 @@
 
 #include "control/object_centre.hpp"
 #include "control/push_face.hpp"
-#include "nodes/push_planning.hpp"
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
+#include "nodes/push_planning.hpp"
 
 namespace c2f::nodes {
 
@@ -20,24 +20,28 @@ PushSkill::PushSkill(const std::string& name, const bt::NodeConfig& config, std:
     : SkillNode(name, config, std::move(context)), stage_(stage) {}
 
 bt::PortsList PushSkill::common_ports() {
-  return {bt::input_port<double>("steer_full_deg", 7.0,
-                                 "Target alignment: the target bearing at which the contact slides to its largest offset on the face (deg)"),
-          bt::input_port<geometry::Pose2>("target", "Target object pose \"x;y;theta\" (mm, mm, deg), table frame"),
-          bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size from vision \"l;w;h\" (mm)"),
-          bt::input_port<geometry::Pose2>("object_pose", "{object_pose}",
-                                          "Last vision estimate of the object pose (mm, mm, deg)"),
-          bt::input_port<std::string>("tactile", "geometric", "Tactile contact-pose estimator: geometric | learned"),
-          bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
-          bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each pushing move (mm)"),
-          bt::input_port<std::string>("push", "{push}",
-                                      "Pushing motion: discrete (one move per tactile reading, read when the arm is still) | "
-                                      "continuous (a velocity command renewed from each reading every push_period_ms while moving); "
-                                      "unset: discrete"),
-          bt::input_port<double>("push_period_ms", 40.0,
-                                 "Continuous push: the control period (ms); each velocity command covers period / 120 ms of a "
-                                 "discrete step's move, so the pushing speed stays that of the discrete mode"),
-          bt::output_port<geometry::Pose2>("object_estimate", "{object_estimate}",
-                                           "Object centre estimated from the sensor pose and the object size (mm)")};
+  return {
+      bt::input_port<double>(
+          "steer_full_deg", 7.0,
+          "Target alignment: the target bearing at which the contact slides to its largest offset on the face (deg)"),
+      bt::input_port<geometry::Pose2>("target", "Target object pose \"x;y;theta\" (mm, mm, deg), table frame"),
+      bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size from vision \"l;w;h\" (mm)"),
+      bt::input_port<geometry::Pose2>("object_pose", "{object_pose}",
+                                      "Last vision estimate of the object pose (mm, mm, deg)"),
+      bt::input_port<std::string>("tactile", "geometric", "Tactile contact-pose estimator: geometric | learned"),
+      bt::input_port<double>("push_height_mm", 20.0, "Height of the dome's centre above the table (mm)"),
+      bt::input_port<double>("forward_step_mm", 3.0, "Forward step of each pushing move (mm)"),
+      bt::input_port<std::string>(
+          "push", "{push}",
+          "Pushing motion: discrete (one move per tactile reading, read when the arm is still) | "
+          "continuous (a velocity command renewed from each reading every push_period_ms while moving); "
+          "unset: discrete"),
+      bt::input_port<double>(
+          "push_period_ms", 40.0,
+          "Continuous push: the control period (ms); each velocity command covers period / 120 ms of a "
+          "discrete step's move, so the pushing speed stays that of the discrete mode"),
+      bt::output_port<geometry::Pose2>("object_estimate", "{object_estimate}",
+                                       "Object centre estimated from the sensor pose and the object size (mm)")};
 }
 
 geometry::Pose2 stop_short_of(const geometry::Pose2& target, const Eigen::Vector2d& p_object, double short_m) {
@@ -104,7 +108,8 @@ bt::NodeStatus PushSkill::start() {
   PusherParams params;
   params.forward_step_m = geometry::mm_to_m(get_input<double>("forward_step_mm"));
   const double steer_deg = get_input<double>("steer_full_deg");
-  if (!(steer_deg > 0 && steer_deg <= 90)) return fail(fmt::format("steer_full_deg = {}: must be in (0, 90]", steer_deg));
+  if (!(steer_deg > 0 && steer_deg <= 90))
+    return fail(fmt::format("steer_full_deg = {}: must be in (0, 90]", steer_deg));
   steer_full_rad_ = geometry::deg_to_rad(steer_deg);
   if (!(params.forward_step_m > 0 && params.forward_step_m <= 0.01)) {
     return fail(fmt::format("forward_step_mm = {}: must be in (0, 10]", get_input<double>("forward_step_mm")));
@@ -115,9 +120,11 @@ bt::NodeStatus PushSkill::start() {
   if (!mode) return fail(fmt::format("push = \"{}\": must be discrete or continuous", push));
   params.mode = *mode;
   const double period_ms = get_input<double>("push_period_ms");
-  if (!(period_ms >= 20 && period_ms <= 200)) return fail(fmt::format("push_period_ms = {}: must be in [20, 200]", period_ms));
+  if (!(period_ms >= 20 && period_ms <= 200))
+    return fail(fmt::format("push_period_ms = {}: must be in [20, 200]", period_ms));
   params.control_period_s = period_ms / 1000.0;
-  pusher_ = std::make_unique<TactilePusher>(params, make_estimator(get_input<std::string>("tactile"), context().models_dir));
+  pusher_ =
+      std::make_unique<TactilePusher>(params, make_estimator(get_input<std::string>("tactile"), context().models_dir));
   pusher_->reset();
   inherited_centre_.reset();
   blocked_reason_.clear();
@@ -152,9 +159,10 @@ bt::NodeStatus PushSkill::running() {
   const PushReading reading = pusher_->sense(robot());
   if (reading.contact.in_contact) {
     if (inherited_centre_) {
-      pusher_->set_contact_offset_m(control::contact_offset_for_centre(
-          reading.X_TableSensor, robot().tactile_calibration().dome_radius_m, reading.contact.depth_m,
-          reading.contact.angle_rad, half_extent_m_, *inherited_centre_));
+      pusher_->set_contact_offset_m(
+          control::contact_offset_for_centre(reading.X_TableSensor, robot().tactile_calibration().dome_radius_m,
+                                             reading.contact.depth_m, reading.contact.angle_rad, half_extent_m_,
+                                             *inherited_centre_));
       inherited_centre_.reset();
     }
     last_centre_ = centre_estimate(reading);

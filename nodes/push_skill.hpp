@@ -3,8 +3,8 @@
 // the TactilePusher until the stage's termination test holds on the estimated object centre
 // (sensor pose + contact + the object's size from vision), then a short back-off.
 // Common ports: target (Pose2), object_size (ObjectSize, "{object_size}"), tactile
-// ("geometric" | "learned"), push ("discrete" | "continuous", "{push}", unset: discrete), push_period_ms, forward_step_mm,
-// steer_full_deg, object_estimate↑ (Pose2, "{object_estimate}").
+// ("geometric" | "learned"), push ("discrete" | "continuous", "{push}", unset: discrete), push_period_ms,
+// forward_step_mm, steer_full_deg, object_estimate↑ (Pose2, "{object_estimate}").
 #include <memory>
 #include <optional>
 #include <string>

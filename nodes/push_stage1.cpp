@@ -15,12 +15,15 @@ namespace c2f::nodes {
 bt::PortsList PushStage1::provided_ports() {
   bt::PortsList p = common_ports();
   p.insert(bt::input_port<double>("radius_mm", 30.0, "Stage 1 ends within this distance of the target (mm)"));
-  p.insert(bt::input_port<double>("pass_margin_mm", 2.0,
-                                  "Stage 1 also ends once the object's distance to the target grows this much past the closest (mm)"));
-  p.insert(bt::input_port<double>("max_turn_deg", 180.0,
-                                  "A polygonal object's push turns at most this far from its first heading (deg); round objects are not limited"));
-  p.insert(bt::input_port<double>("stop_short_mm", 0.0,
-                                  "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
+  p.insert(bt::input_port<double>(
+      "pass_margin_mm", 2.0,
+      "Stage 1 also ends once the object's distance to the target grows this much past the closest (mm)"));
+  p.insert(bt::input_port<double>(
+      "max_turn_deg", 180.0,
+      "A polygonal object's push turns at most this far from its first heading (deg); round objects are not limited"));
+  p.insert(bt::input_port<double>(
+      "stop_short_mm", 0.0,
+      "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
   return p;
 }
 

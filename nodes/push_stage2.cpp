@@ -16,21 +16,24 @@ namespace c2f::nodes {
 bt::PortsList PushStage2::provided_ports() {
   bt::PortsList p = common_ports();
   p.insert(bt::input_port<double>("tolerance_mm", 1.0, "Stage 2 ends within this distance of the target line (mm)"));
-  p.insert(bt::input_port<double>("stop_short_mm", 0.0,
-                                  "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
-  p.insert(bt::input_port<geometry::Pose2>("start_estimate", "{object_estimate}",
-                                          "Where the object is: the previous push's estimate, or a Relocalise's pose (mm, deg)"));
   p.insert(bt::input_port<double>(
-      "skip_within_mm", 0.0,
-      "Leave the object alone when its start estimate is already this close to the target line "
-      "(stage 3's pursuit takes out the rest; 0: always push) (mm)"));
+      "stop_short_mm", 0.0,
+      "Aim this far before the target along its orientation line, leaving the rest to stage 3 (mm)"));
+  p.insert(bt::input_port<geometry::Pose2>(
+      "start_estimate", "{object_estimate}",
+      "Where the object is: the previous push's estimate, or a Relocalise's pose (mm, deg)"));
+  p.insert(
+      bt::input_port<double>("skip_within_mm", 0.0,
+                             "Leave the object alone when its start estimate is already this close to the target line "
+                             "(stage 3's pursuit takes out the rest; 0: always push) (mm)"));
   p.insert(bt::input_port<std::string>(
       "push_side", "any",
       "The side of the target line stage 2 may push from: any | left | right (left: +90 deg from the "
       "target orientation); an object on the other side is left alone (a neighbour there leaves no "
       "room for the sensor)"));
   p.insert(bt::input_port<double>("reapproach_deg", 30.0,
-                                  "Re-approach the face opposite the line when the push must turn more than this, or the sensor is off the object (deg)"));
+                                  "Re-approach the face opposite the line when the push must turn more than this, or "
+                                  "the sensor is off the object (deg)"));
   return p;
 }
 
@@ -62,14 +65,15 @@ std::string PushStage2::begin() {
     const double push_flange_z_m = push_height_m_ - robot().tactile_calibration().p_FlangeDomeCentre_m.z();
     const bool touching = std::abs(robot().end_effector_pose().z_m - push_flange_z_m) < 0.01;
     const geometry::Pose2 object =
-        touching ? geometry::Pose2{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)} : *estimate;
+        touching ? geometry::Pose2{estimate->x_m, estimate->y_m, geometry::wrap_angle(heading + geometry::kPi)}
+                 : *estimate;
     if (!touching || turn > geometry::deg_to_rad(get_input<double>("reapproach_deg"))) {
       // The best direction whose push poses the arm reaches (a hexagon at the target's x can be
       // pushed from either side; one of them may be past the arm's outer reach).
-      const ReachablePlan chosen = first_reachable_plan(
-          robot().end_effector_pose(), object, footprint(size_),
-          control::stage2_push_directions_rad(estimate->position(), target_, size_.faces), plan_params(),
-          context().workspace);
+      const ReachablePlan chosen =
+          first_reachable_plan(robot().end_effector_pose(), object, footprint(size_),
+                               control::stage2_push_directions_rad(estimate->position(), target_, size_.faces),
+                               plan_params(), context().workspace);
       direction_rad_ = chosen.direction_rad;
       start_approach(chosen.plan);
       set_pushed_face(object, *direction_rad_);

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "control/target_alignment.hpp"
-#include "geometry/angles.hpp"
 #include "control/termination.hpp"
+#include "geometry/angles.hpp"
 #include "geometry/units.hpp"
 #include "nodes/push_planning.hpp"
 
@@ -17,9 +17,11 @@ bt::PortsList PushStage3::provided_ports() {
   bt::PortsList p = common_ports();
   p.insert(bt::input_port<double>("tolerance_mm", 0.5, "Stage 3 ends this close to the target along the line (mm)"));
   p.insert(bt::input_port<double>("lookahead_mm", 30.0,
-                                  "Pure pursuit of the target line: aim at the point this far ahead on it (mm); shorter takes out a sideways error sooner but turns the object more"));
-  p.insert(bt::input_port<double>("overshoot_mm", 5.0,
-                                  "An object already past the target by less than this is left alone, not pushed back from the far side (mm)"));
+                                  "Pure pursuit of the target line: aim at the point this far ahead on it (mm); "
+                                  "shorter takes out a sideways error sooner but turns the object more"));
+  p.insert(bt::input_port<double>(
+      "overshoot_mm", 5.0,
+      "An object already past the target by less than this is left alone, not pushed back from the far side (mm)"));
   return p;
 }
 

@@ -54,7 +54,8 @@ void register_skills(bt::Factory& factory, std::shared_ptr<SkillContext> context
   add<CoarseReach>(factory, "CoarseReach", context, "Vision-guided reach above the object; outputs its pose and size");
   add<InitialPushPose>(factory, "InitialPushPose", context, "Move the sensor into contact with the face to push");
   add<PushStage1>(factory, "PushStage1", context, "Tactile push toward the target until within radius_mm");
-  add<PushStage2>(factory, "PushStage2", context, "Tactile push orthogonal to the target orientation onto the target line");
+  add<PushStage2>(factory, "PushStage2", context,
+                  "Tactile push orthogonal to the target orientation onto the target line");
   add<Relocalise>(factory, "Relocalise", context, "Rise and localise the object again with the camera");
   add<PushStage3>(factory, "PushStage3", context, "Re-approach along the target line and push to the target");
   add<SingleStagePush>(factory, "SingleStagePush", context, "Baseline single-stage tactile pusher (Lloyd & Lepora)");

@@ -17,10 +17,12 @@ geometry::Pose4 risen(const geometry::Pose4& p, double z_m) { return {p.x_m, p.y
 }  // namespace
 
 bt::PortsList Relocalise::provided_ports() {
-  return {bt::input_port<geometry::Pose2>("look_at", "{object_estimate}", "Where to look: the object's estimated centre (mm)"),
+  return {bt::input_port<geometry::Pose2>("look_at", "{object_estimate}",
+                                          "Where to look: the object's estimated centre (mm)"),
           bt::input_port<double>("height_mm", 170.0, "End-effector height for the look (mm)"),
           bt::input_port<double>("near_radius_mm", 50.0, "How far from look_at the object's centre may be (mm)"),
-          bt::bidirectional_port<ObjectSize>("object_size", "{object_size}", "Object size (mm): height in, rectangle out"),
+          bt::bidirectional_port<ObjectSize>("object_size", "{object_size}",
+                                             "Object size (mm): height in, rectangle out"),
           bt::output_port<geometry::Pose2>("object_pose", "{object_pose}", "Object pose from vision (mm, mm, deg)")};
 }
 
@@ -71,7 +73,8 @@ bt::PortsList ObjectAtPose::provided_ports() {
           bt::input_port<double>("tolerance_mm", 3.0, "Largest position error in x and in y (mm)"),
           bt::input_port<double>("tolerance_deg", 2.0, "Largest orientation error (deg)"),
           bt::input_port<double>("symmetry_deg", -1.0,
-                                 "Orientation is compared modulo this (deg); 0: not compared; -1: from the faces vision saw (360/faces, round: not compared)"),
+                                 "Orientation is compared modulo this (deg); 0: not compared; -1: from the faces "
+                                 "vision saw (360/faces, round: not compared)"),
           bt::input_port<double>("height_mm", 170.0, "End-effector height for the look (mm)"),
           bt::input_port<double>("near_radius_mm", 50.0, "How far from target the object's centre may be (mm)"),
           bt::input_port<ObjectSize>("object_size", "{object_size}", "Object size (mm): its height is used"),
@@ -92,8 +95,9 @@ bt::NodeStatus ObjectAtPose::running() {
   if (s == WaypointMotion::State::kRefused) return fail("move refused: " + motion_.refusal());
   if (s == WaypointMotion::State::kMoving) return bt::NodeStatus::kRunning;
   if (phase_ == Phase::kRise) {
-    motion_ = WaypointMotion(
-        {flange_above(robot().camera_calibration(), target_.position(), z_m_, robot().end_effector_pose().r_rad)}, 0.15);
+    motion_ = WaypointMotion({flange_above(robot().camera_calibration(), target_.position(), z_m_,
+                                           robot().end_effector_pose().r_rad)},
+                             0.15);
     phase_ = Phase::kAbove;
     return bt::NodeStatus::kRunning;
   }

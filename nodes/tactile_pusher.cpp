@@ -58,8 +58,9 @@ PushReading TactilePusher::sense(robot::Robot& robot) {
   const robot::TactileCalibration calib = robot.tactile_calibration();
   if (command_pose_) {
     // What the arm moved sideways under the last twist, not what was asked of it.
-    offset_m_ += control::sensor_move_between(*command_pose_, robot.end_effector_pose(),
-                                              calib.p_FlangeDomeCentre_m.head<2>()).lateral_m;
+    offset_m_ +=
+        control::sensor_move_between(*command_pose_, robot.end_effector_pose(), calib.p_FlangeDomeCentre_m.head<2>())
+            .lateral_m;
     command_pose_.reset();
   }
   PushReading r;
@@ -82,8 +83,7 @@ std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading,
                                 double forward_limit_m) {
   // The part of a discrete step's move that one command covers (1 in the discrete mode); the
   // step budget is the discrete one's pushing distance.
-  const double fraction =
-      params_.mode == PushMode::kContinuous ? params_.control_period_s / params_.step_time_s : 1.0;
+  const double fraction = params_.mode == PushMode::kContinuous ? params_.control_period_s / params_.step_time_s : 1.0;
   const int budget = static_cast<int>(std::lround(params_.max_steps / fraction));
   if (++steps_ > budget) return fmt::format("no result after {} pushing steps", budget);
   const double now = robot.now_s();
@@ -125,7 +125,8 @@ std::string TactilePusher::step(robot::Robot& robot, const PushReading& reading,
   if (params_.mode == PushMode::kContinuous) {
     const control::FlangeTwist v =
         control::flange_twist_for_move(X_TableFlange, calib.p_FlangeDomeCentre_m.head<2>(),
-                                       control::fraction_of_move(move, params_.clamps, fraction), {}, params_.control_period_s);
+                                       control::fraction_of_move(move, params_.clamps, fraction), {},
+                                       params_.control_period_s);
     const robot::CommandResult r = robot.move_velocity({v.vx_m_s, v.vy_m_s, v.vz_m_s, v.wr_rad_s});
     if (!r) return "push = \"continuous\": velocity command refused: " + r.reason;
     command_pose_ = X_TableFlange;

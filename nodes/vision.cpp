@@ -15,7 +15,9 @@ namespace c2f::nodes {
 using geometry::m_to_mm;
 
 namespace {
-std::string point_mm(const Eigen::Vector2d& p) { return fmt::format("({:.0f}, {:.0f})", m_to_mm(p.x()), m_to_mm(p.y())); }
+std::string point_mm(const Eigen::Vector2d& p) {
+  return fmt::format("({:.0f}, {:.0f})", m_to_mm(p.x()), m_to_mm(p.y()));
+}
 
 /// "at (250, -90) mm 100 x 50 mm 4 faces, cut at (300, 80) mm" for the objects seen.
 std::string list_seen(const std::vector<const SeenObject*>& objects) {
@@ -100,13 +102,14 @@ ObjectSelection select_object(const std::vector<SeenObject>& seen, const ObjectE
   std::vector<const SeenObject*> all;
   for (const SeenObject& o : seen) all.push_back(&o);
   if (matches.empty()) {
-    s.why = seen.empty() ? fmt::format("no object in the camera image (expected one {})", expected.describe())
-                         : fmt::format("no object {} among the {} seen ({})", expected.describe(), seen.size(),
-                                       list_seen(all));
+    s.why = seen.empty()
+                ? fmt::format("no object in the camera image (expected one {})", expected.describe())
+                : fmt::format("no object {} among the {} seen ({})", expected.describe(), seen.size(), list_seen(all));
   } else {
-    s.why = fmt::format("ambiguous: {} objects {} ({}); give near and near_radius_mm (or the expected size or "
-                        "faces) that only the intended one matches",
-                        matches.size(), expected.describe(), list_seen(matches));
+    s.why = fmt::format(
+        "ambiguous: {} objects {} ({}); give near and near_radius_mm (or the expected size or "
+        "faces) that only the intended one matches",
+        matches.size(), expected.describe(), list_seen(matches));
   }
   return s;
 }
@@ -131,8 +134,8 @@ double camera_height_m(const robot::CameraCalibration& camera, const geometry::P
   return perception::camera_pose(camera, X_TableFlange).translation().z();
 }
 
-std::optional<perception::ObjectObservation> observe_object(robot::Robot& robot, double top_height_m,
-                                                            std::string* why, double* apparent_size_px,
+std::optional<perception::ObjectObservation> observe_object(robot::Robot& robot, double top_height_m, std::string* why,
+                                                            double* apparent_size_px,
                                                             std::optional<Eigen::Vector2d>* cut_part_centre_Table) {
   if (cut_part_centre_Table) cut_part_centre_Table->reset();
   const cv::Mat image = robot.camera_image();
@@ -189,7 +192,8 @@ ObjectExpectation expectation_from_ports(const std::string& near, double near_ra
     e.radius_m = default_radius_m;
   } else {
     e.near_Table = parse_xy_mm(near, "near");
-    if (!(near_radius_mm > 0)) throw std::invalid_argument(fmt::format("near_radius_mm = {}: must be > 0", near_radius_mm));
+    if (!(near_radius_mm > 0))
+      throw std::invalid_argument(fmt::format("near_radius_mm = {}: must be > 0", near_radius_mm));
     e.radius_m = geometry::mm_to_m(near_radius_mm);
   }
   if (!expected_size_mm.empty()) {

@@ -82,10 +82,9 @@ ObjectExpectation expectation_from_ports(const std::string& near, double near_ra
 /// seen or it is cut by the image border. In the second case `cut_part_centre_Table` (if given)
 /// receives the centre of the part in view (visible_part_centre), where the camera can look from
 /// to see the object whole; it is reset otherwise.
-std::optional<perception::ObjectObservation> observe_object(robot::Robot& robot, double top_height_m,
-                                                            std::string* why = nullptr,
-                                                            double* apparent_size_px = nullptr,
-                                                            std::optional<Eigen::Vector2d>* cut_part_centre_Table = nullptr);
+std::optional<perception::ObjectObservation> observe_object(
+    robot::Robot& robot, double top_height_m, std::string* why = nullptr, double* apparent_size_px = nullptr,
+    std::optional<Eigen::Vector2d>* cut_part_centre_Table = nullptr);
 
 /// The centroid of `blob` (as seen with the end effector at `X_TableFlange`) on the plane
 /// z = `plane_height_m`, table frame, m; nullopt when its ray misses the plane (the camera is

@@ -66,8 +66,8 @@ bt::NodeStatus VisionPush::start() {
   const double direction = std::atan2(to_target.y(), to_target.x());
   const control::PushPlanParams params =
       push_plan_params(calib, mm_to_m(get_input<double>("push_height_mm")), size.height_m);
-  const ReachablePlan chosen = first_reachable_plan(robot().end_effector_pose(), object, footprint(size),
-                                                    {direction}, params, context().workspace);
+  const ReachablePlan chosen = first_reachable_plan(robot().end_effector_pose(), object, footprint(size), {direction},
+                                                    params, context().workspace);
   push_end_ = blind_push_end(chosen.plan.contact_pose, direction, distance_m_);
   if (!context().workspace.reaches(push_end_)) {
     return fail(fmt::format("the push's end ({:.0f}, {:.0f}) mm is out of the arm's reach", m_to_mm(push_end_.x_m),
@@ -98,8 +98,7 @@ bt::NodeStatus VisionPush::running() {
       phase_ = Phase::kBackOff;
       return running();
     }
-    case Phase::kBackOff:
-      break;
+    case Phase::kBackOff: break;
   }
   if (robot().is_moving()) return bt::NodeStatus::kRunning;
   return succeed(distance_m_ > 0 && !motion_.empty()

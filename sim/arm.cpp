@@ -18,15 +18,18 @@ std::string Workspace::check(const Pose4& p) const {
     return "pose is not finite";
   const double radius = std::hypot(p.x_m, p.y_m);
   if (radius < radius_min_m)
-    return fmt::format("radius {:.1f} mm from the base axis is too close to it (radius >= {:.0f} mm)", m_to_mm(radius), m_to_mm(radius_min_m));
+    return fmt::format("radius {:.1f} mm from the base axis is too close to it (radius >= {:.0f} mm)", m_to_mm(radius),
+                       m_to_mm(radius_min_m));
   if (radius > radius_max_m)
-    return fmt::format("radius {:.1f} mm from the base axis is outside the workspace (radius <= {:.0f} mm)", m_to_mm(radius), m_to_mm(radius_max_m));
+    return fmt::format("radius {:.1f} mm from the base axis is outside the workspace (radius <= {:.0f} mm)",
+                       m_to_mm(radius), m_to_mm(radius_max_m));
   if (p.z_m < z_min_m)
     return fmt::format("z = {:.1f} mm is outside the workspace (z >= {:.0f} mm)", m_to_mm(p.z_m), m_to_mm(z_min_m));
   if (p.z_m > z_max_m)
     return fmt::format("z = {:.1f} mm is outside the workspace (z <= {:.0f} mm)", m_to_mm(p.z_m), m_to_mm(z_max_m));
   if (p.r_rad < r_min_rad - 1e-12 || p.r_rad > r_max_rad + 1e-12)
-    return fmt::format("r = {:.1f} deg is outside the workspace ({:.0f} <= r <= {:.0f} deg)", rad_to_deg(p.r_rad), rad_to_deg(r_min_rad), rad_to_deg(r_max_rad));
+    return fmt::format("r = {:.1f} deg is outside the workspace ({:.0f} <= r <= {:.0f} deg)", rad_to_deg(p.r_rad),
+                       rad_to_deg(r_min_rad), rad_to_deg(r_max_rad));
   return {};
 }
 
@@ -40,7 +43,8 @@ std::string Workspace::check_segment(const Pose4& a, const Pose4& b) const {
   const double s = len2 > 0 ? std::clamp(-pa.dot(d) / len2, 0.0, 1.0) : 0.0;
   const double closest = (pa + s * d).norm();
   if (closest < radius_min_m - 1e-9)
-    return fmt::format("path passes {:.1f} mm from the base axis (radius >= {:.0f} mm)", m_to_mm(closest), m_to_mm(radius_min_m));
+    return fmt::format("path passes {:.1f} mm from the base axis (radius >= {:.0f} mm)", m_to_mm(closest),
+                       m_to_mm(radius_min_m));
   return {};
 }
 
@@ -129,7 +133,8 @@ robot::CommandResult Arm::move_linear(const Pose4& target, double speed_m_s, dou
 
 robot::CommandResult Arm::move_velocity(const robot::Twist4& twist, double now_s) {
   update(now_s);
-  if (!std::isfinite(twist.vx_m_s) || !std::isfinite(twist.vy_m_s) || !std::isfinite(twist.vz_m_s) || !std::isfinite(twist.wr_rad_s))
+  if (!std::isfinite(twist.vx_m_s) || !std::isfinite(twist.vy_m_s) || !std::isfinite(twist.vz_m_s) ||
+      !std::isfinite(twist.wr_rad_s))
     return robot::CommandResult::refused("twist is not finite");
   Vel4 v{twist.vx_m_s, twist.vy_m_s, twist.vz_m_s, twist.wr_rad_s};
   const double lin = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
@@ -221,8 +226,8 @@ void Arm::update(double t_s) {
         mode_ = Mode::kIdle;
       } else {
         pose_ = next;
-        const bool at_rest = twist_target_.x == 0 && twist_target_.y == 0 && twist_target_.z == 0 && twist_target_.r == 0 &&
-                             twist_.x == 0 && twist_.y == 0 && twist_.z == 0 && twist_.r == 0;
+        const bool at_rest = twist_target_.x == 0 && twist_target_.y == 0 && twist_target_.z == 0 &&
+                             twist_target_.r == 0 && twist_.x == 0 && twist_.y == 0 && twist_.z == 0 && twist_.r == 0;
         if (at_rest) mode_ = Mode::kIdle;
       }
       break;

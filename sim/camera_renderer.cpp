@@ -71,12 +71,14 @@ class Painter {
     }
     const double lambert = std::max(0.0, n_T.dot(light_T_));
     const double shade = gain_ * (0.45 + 0.6 * lambert);
-    poly.colour = cv::Scalar(std::min(255.0, colour.b * shade), std::min(255.0, colour.g * shade), std::min(255.0, colour.r * shade));
+    poly.colour = cv::Scalar(std::min(255.0, colour.b * shade), std::min(255.0, colour.g * shade),
+                             std::min(255.0, colour.r * shade));
     polys_.push_back(std::move(poly));
   }
 
   void paint(cv::Mat& image) {
-    std::stable_sort(polys_.begin(), polys_.end(), [](const Polygon& a, const Polygon& b) { return a.depth > b.depth; });
+    std::stable_sort(polys_.begin(), polys_.end(),
+                     [](const Polygon& a, const Polygon& b) { return a.depth > b.depth; });
     for (const auto& p : polys_) cv::fillConvexPoly(image, p.pts, p.colour, cv::LINE_8, kShift);
   }
 
@@ -90,7 +92,8 @@ class Painter {
     if (pts_C.size() < 3) return out;
     const double scale = double(1 << kShift);
     for (const auto& p : pts_C)
-      out.emplace_back(cvRound((K_.fx_px * p.x() / p.z() + K_.cx_px) * scale), cvRound((K_.fy_px * p.y() / p.z() + K_.cy_px) * scale));
+      out.emplace_back(cvRound((K_.fx_px * p.x() / p.z() + K_.cx_px) * scale),
+                       cvRound((K_.fy_px * p.y() / p.z() + K_.cy_px) * scale));
     return out;
   }
 
@@ -102,7 +105,6 @@ class Painter {
   std::vector<Polygon> polys_;
 };
 
-
 /// The table-frame vertices of a solid at X_TO (its faces' corners).
 std::vector<Eigen::Vector3d> solid_vertices(const ObjectSpec& spec, const Eigen::Isometry3d& X_TO, int segments) {
   std::vector<Eigen::Vector3d> pts;
@@ -113,7 +115,8 @@ std::vector<Eigen::Vector3d> solid_vertices(const ObjectSpec& spec, const Eigen:
 
 /// The shadow a convex solid casts on the table along the light (toward `light_T`): the convex
 /// hull of its vertices projected along the light onto z = 0.
-std::vector<Eigen::Vector3d> shadow_on_table(const std::vector<Eigen::Vector3d>& pts_T, const Eigen::Vector3d& light_T) {
+std::vector<Eigen::Vector3d> shadow_on_table(const std::vector<Eigen::Vector3d>& pts_T,
+                                             const Eigen::Vector3d& light_T) {
   std::vector<cv::Point2f> flat;
   for (const auto& p : pts_T) {
     const Eigen::Vector3d q = p - (p.z() / light_T.z()) * light_T;
@@ -141,13 +144,15 @@ void add_end_effector(Painter& painter, const CellSnapshot& cell) {
   body.radius_m = R;
   body.height_m = 0.03;
   body.colour = {40, 40, 40};  // the black printed body
-  painter.add_solid(body, cell.X_TableSensor * Eigen::Translation3d(-0.03, 0, 0) *
-                              Eigen::AngleAxisd(geometry::kPi / 2, Eigen::Vector3d::UnitY()), 16);
+  painter.add_solid(body,
+                    cell.X_TableSensor * Eigen::Translation3d(-0.03, 0, 0) *
+                        Eigen::AngleAxisd(geometry::kPi / 2, Eigen::Vector3d::UnitY()),
+                    16);
 }
 
 /// Multiplies the image by the table's texture seen from the camera (gain 1 off the table).
-void apply_table_texture(cv::Mat& image, const cv::Mat& texture, const TableSpec& t, const geometry::PinholeIntrinsics& K,
-                         const Eigen::Isometry3d& X_CT) {
+void apply_table_texture(cv::Mat& image, const cv::Mat& texture, const TableSpec& t,
+                         const geometry::PinholeIntrinsics& K, const Eigen::Isometry3d& X_CT) {
   // Texture pixel (u, v) -> table point (x_min + (u + 0.5) s, y_min + (v + 0.5) s, 0) -> image.
   const double s = kTextureMmPerPx * 1e-3;
   Eigen::Matrix3d A;
@@ -208,8 +213,9 @@ cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsic
   // The table top is drawn first (it is below everything on it), then the solids by depth.
   {
     Painter table(K, X_CT, p_TC, light, gain);
-    table.add_face({{t.x_min_m, t.y_min_m, 0}, {t.x_max_m, t.y_min_m, 0}, {t.x_max_m, t.y_max_m, 0}, {t.x_min_m, t.y_max_m, 0}},
-                   {0, 0, 1}, t.colour);
+    table.add_face(
+        {{t.x_min_m, t.y_min_m, 0}, {t.x_max_m, t.y_min_m, 0}, {t.x_max_m, t.y_max_m, 0}, {t.x_min_m, t.y_max_m, 0}},
+        {0, 0, 1}, t.colour);
     table.paint(image);
   }
   if (!realism.table_texture.empty()) apply_table_texture(image, realism.table_texture, t, K, X_CT);
@@ -226,7 +232,8 @@ cv::Mat render_camera(const CellSnapshot& cell, const geometry::PinholeIntrinsic
     Painter projector(K, X_CT, p_TC, light, gain);
     cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(0));
     auto cast = [&](const ObjectSpec& spec, const Eigen::Isometry3d& X_TO, int segments) {
-      const std::vector<cv::Point> pts = projector.project(shadow_on_table(solid_vertices(spec, X_TO, segments), light));
+      const std::vector<cv::Point> pts =
+          projector.project(shadow_on_table(solid_vertices(spec, X_TO, segments), light));
       if (!pts.empty()) cv::fillConvexPoly(mask, pts, cv::Scalar(255), cv::LINE_8, kShift);
     };
     for (const auto& [spec, X_TW] : solids) cast(spec, X_TW, 4);
@@ -295,8 +302,10 @@ DistortionMaps radial_distortion_maps(const geometry::PinholeIntrinsics& K, doub
 
 cv::Mat apply_distortion_maps(const cv::Mat& image, const DistortionMaps& maps) {
   cv::Mat out;
-  if (!maps.fixed_xy.empty()) cv::remap(image, out, maps.fixed_xy, maps.fixed_frac, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  else cv::remap(image, out, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  if (!maps.fixed_xy.empty())
+    cv::remap(image, out, maps.fixed_xy, maps.fixed_frac, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  else
+    cv::remap(image, out, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   return out;
 }
 

@@ -12,8 +12,8 @@
 namespace c2f::sim {
 
 struct CameraRenderOptions {
-  double noise_sigma = 2.0;         ///< grey levels, Gaussian per pixel and channel
-  double lighting_variation = 0.08; ///< relative gain and light-direction jitter per image
+  double noise_sigma = 2.0;          ///< grey levels, Gaussian per pixel and channel
+  double lighting_variation = 0.08;  ///< relative gain and light-direction jitter per image
 };
 
 /// A directional light (table frame, toward the light) and an overall gain.
@@ -63,8 +63,8 @@ cv::Mat apply_distortion_maps(const cv::Mat& image, const DistortionMaps& maps);
 class CameraRenderer {
  public:
   CameraRenderer(CameraRenderOptions options, std::uint64_t seed);
-  cv::Mat render(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
-                 const Eigen::Isometry3d& X_TableCamera, const CameraRealism& realism = {});
+  cv::Mat render(const CellSnapshot& cell, const geometry::PinholeIntrinsics& K, const Eigen::Isometry3d& X_TableCamera,
+                 const CameraRealism& realism = {});
 
  private:
   static constexpr int kBankMargin = 64;

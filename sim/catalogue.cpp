@@ -33,8 +33,7 @@ double ObjectSpec::bounding_radius_m() const {
 
 geometry::SymmetryPeriod ObjectSpec::symmetry() const {
   switch (shape) {
-    case ShapeKind::kBox:
-      return std::abs(size_x_m - size_y_m) < 1e-9 ? kPi / 2 : kPi;
+    case ShapeKind::kBox: return std::abs(size_x_m - size_y_m) < 1e-9 ? kPi / 2 : kPi;
     case ShapeKind::kRegularPrism: return 2 * kPi / sides;
     case ShapeKind::kPolygonPrism: return 2 * kPi;
     default: return std::nullopt;
@@ -164,7 +163,8 @@ ObjectSpec parse_object(const XmlSource& src, const tinyxml2::XMLElement& e) {
   }
   check_attributes(src, e, allowed);
   o.mass_kg = number_attr(src, e, "mass_kg");
-  if (o.mass_kg <= 0 || o.mass_kg > 100) src.fail(e, "mass_kg", fmt::format("must be in (0, 100] kg, got {}", o.mass_kg));
+  if (o.mass_kg <= 0 || o.mass_kg > 100)
+    src.fail(e, "mass_kg", fmt::format("must be in (0, 100] kg, got {}", o.mass_kg));
   o.friction = number_attr(src, e, "friction", 0.5);
   if (o.friction < 0 || o.friction > 5) src.fail(e, "friction", fmt::format("must be in [0, 5], got {}", o.friction));
   o.colour = parse_colour(src, e);
@@ -188,8 +188,7 @@ Catalogue load_catalogue(const std::string& path) {
   load_xml(doc, path);
   const XmlSource src{path};
   const tinyxml2::XMLElement* root = doc.RootElement();
-  if (std::string(root->Name()) != "Objects")
-    src.fail(*root, "", "expected root element <Objects>");
+  if (std::string(root->Name()) != "Objects") src.fail(*root, "", "expected root element <Objects>");
   Catalogue cat;
   cat.path = path;
   for (const auto* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {

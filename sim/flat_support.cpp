@@ -19,8 +19,7 @@ double inradius_about_origin(const std::vector<Eigen::Vector2d>& polygon_m) {
 }
 
 bool are_bottom_vertices(const std::vector<Eigen::Vector2d>& footprint_m, double half_height_m,
-                         const Eigen::Isometry3d& X_TB, std::span<const Eigen::Vector3d> points_T,
-                         double tol_m) {
+                         const Eigen::Isometry3d& X_TB, std::span<const Eigen::Vector3d> points_T, double tol_m) {
   if (points_T.size() != footprint_m.size()) return false;
   const Eigen::Isometry3d X_BT = X_TB.inverse();
   for (std::size_t i = 0; i < points_T.size(); ++i) {

@@ -35,8 +35,7 @@ std::vector<int> flat_support_vertices(const std::vector<Eigen::Vector2d>& footp
 /// A tilted prism (a vertex lifted) or any other set of points gives false. X_TB: the body frame
 /// B (centre of mass, bottom face at z = -half_height_m) in the table frame.
 bool are_bottom_vertices(const std::vector<Eigen::Vector2d>& footprint_m, double half_height_m,
-                         const Eigen::Isometry3d& X_TB, std::span<const Eigen::Vector3d> points_T,
-                         double tol_m = 1e-9);
+                         const Eigen::Isometry3d& X_TB, std::span<const Eigen::Vector3d> points_T, double tol_m = 1e-9);
 
 /// Distance from the origin to the nearest edge line of a convex counter-clockwise polygon
 /// (metres; negative if the origin is outside).

@@ -7,15 +7,17 @@ namespace c2f::sim {
 geometry::Pose4 flange_for_dome(const Scene& scene, double x_m, double y_m, double heading_rad) {
   const Eigen::Vector3d& off = scene.tactile.p_FlangeDomeCentre_m;
   const double c = std::cos(heading_rad), s = std::sin(heading_rad);
-  return {x_m - (c * off.x() - s * off.y()), y_m - (s * off.x() + c * off.y()), scene.arm.push_height_m - off.z(), heading_rad};
+  return {x_m - (c * off.x() - s * off.y()), y_m - (s * off.x() + c * off.y()), scene.arm.push_height_m - off.z(),
+          heading_rad};
 }
 
 PushOutcome run_straight_push(SimRobot& robot, const StraightPush& push) {
   PushOutcome out;
   const Scene& scene = robot.scene();
   const geometry::Pose4 start = flange_for_dome(scene, push.x_m, push.y_m, push.heading_rad);
-  const geometry::Pose4 end = flange_for_dome(scene, push.x_m + push.distance_m * std::cos(push.heading_rad),
-                                              push.y_m + push.distance_m * std::sin(push.heading_rad), push.heading_rad);
+  const geometry::Pose4 end =
+      flange_for_dome(scene, push.x_m + push.distance_m * std::cos(push.heading_rad),
+                      push.y_m + push.distance_m * std::sin(push.heading_rad), push.heading_rad);
   if (auto r = robot.reset_end_effector(start); !r) return {false, "start: " + r.reason, 0, 0};
   if (auto r = robot.move_linear(end, push.speed_m_s); !r) return {false, r.reason, 0, 0};
   double force_sum = 0;

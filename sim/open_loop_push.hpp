@@ -20,9 +20,9 @@ struct StraightPush {
 
 struct PushOutcome {
   bool ok = true;
-  std::string reason;  ///< refusal or physics fault
-  double peak_force_n = 0;   ///< largest horizontal force on the sensor
-  double mean_force_n = 0;   ///< mean horizontal force while in contact
+  std::string reason;       ///< refusal or physics fault
+  double peak_force_n = 0;  ///< largest horizontal force on the sensor
+  double mean_force_n = 0;  ///< mean horizontal force while in contact
 };
 
 /// The flange pose that puts the dome's centre at (x, y, push height) facing `heading_rad`.

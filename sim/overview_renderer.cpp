@@ -94,25 +94,17 @@ void draw_legend_item(cv::Mat& img, const LegendItem& item, cv::Point at, const 
   const int y = at.y - 4;
   int swatch = 22;
   switch (item.kind) {
-    case LegendItem::kLine:
-      cv::line(img, {at.x, y}, {at.x + swatch, y}, item.colour, 2, cv::LINE_AA);
-      break;
+    case LegendItem::kLine: cv::line(img, {at.x, y}, {at.x + swatch, y}, item.colour, 2, cv::LINE_AA); break;
     case LegendItem::kArrow:
       cv::arrowedLine(img, {at.x, y}, {at.x + swatch, y}, item.colour, 2, cv::LINE_AA, 0, 0.35);
       break;
-    case LegendItem::kOutline:
-      cv::rectangle(img, cv::Rect(at.x + 3, y - 6, 16, 12), item.colour, 2);
-      break;
+    case LegendItem::kOutline: cv::rectangle(img, cv::Rect(at.x + 3, y - 6, 16, 12), item.colour, 2); break;
     case LegendItem::kFilled:
       cv::rectangle(img, cv::Rect(at.x + 3, y - 6, 16, 12), item.colour, cv::FILLED);
       cv::rectangle(img, cv::Rect(at.x + 3, y - 6, 16, 12), kInk, 1);
       break;
-    case LegendItem::kCircle:
-      cv::circle(img, {at.x + 11, y}, 6, item.colour, 2, cv::LINE_AA);
-      break;
-    case LegendItem::kCross:
-      cv::drawMarker(img, {at.x + 11, y}, item.colour, cv::MARKER_TILTED_CROSS, 10, 2);
-      break;
+    case LegendItem::kCircle: cv::circle(img, {at.x + 11, y}, 6, item.colour, 2, cv::LINE_AA); break;
+    case LegendItem::kCross: cv::drawMarker(img, {at.x + 11, y}, item.colour, cv::MARKER_TILTED_CROSS, 10, 2); break;
     case LegendItem::kScaleBar:
       swatch = static_cast<int>(std::lround(0.05 * style.px_per_m));
       cv::line(img, {at.x, y}, {at.x + swatch, y}, item.colour, 2);
@@ -292,7 +284,8 @@ void draw_caption(cv::Mat& image, const std::string& text) {
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
   const int pad = 4;
-  const cv::Rect band(0, std::max(0, image.rows - size.height - baseline - 2 * pad), std::min(image.cols, size.width + 2 * pad),
+  const cv::Rect band(0, std::max(0, image.rows - size.height - baseline - 2 * pad),
+                      std::min(image.cols, size.width + 2 * pad),
                       std::min(image.rows, size.height + baseline + 2 * pad));
   image(band) *= 0.35;
   cv::putText(image, text, {pad, image.rows - baseline - pad}, cv::FONT_HERSHEY_SIMPLEX, scale,

@@ -14,9 +14,7 @@ constexpr double kMs = 1e-3;
 constexpr double kPct = 1e-2;
 }  // namespace
 
-const char* profile_name(RealismProfile profile) {
-  return profile == RealismProfile::kIdeal ? "ideal" : "realistic";
-}
+const char* profile_name(RealismProfile profile) { return profile == RealismProfile::kIdeal ? "ideal" : "realistic"; }
 
 std::optional<RealismProfile> parse_profile(const std::string& name) {
   if (name == "ideal") return RealismProfile::kIdeal;
@@ -106,10 +104,12 @@ ErrorModel make_error_model(RealismProfile profile, const std::vector<std::pair<
       if (name == a.name) found = &a;
     if (!found) throw std::invalid_argument(fmt::format("unknown realism source '{}'", name));
     if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("'{}' must be finite", name));
-    if (found->non_negative && value < 0) throw std::invalid_argument(fmt::format("'{}' must be >= 0, got {}", name, value));
+    if (found->non_negative && value < 0)
+      throw std::invalid_argument(fmt::format("'{}' must be >= 0, got {}", name, value));
     if (found->member == &ErrorModel::end_effector_drawn && value != 0 && value != 1)
       throw std::invalid_argument(fmt::format("'end_effector' must be 0 or 1, got {}", value));
-    if ((found->member == &ErrorModel::shadow_frac || found->member == &ErrorModel::glass_transparency_frac) && value > 100)
+    if ((found->member == &ErrorModel::shadow_frac || found->member == &ErrorModel::glass_transparency_frac) &&
+        value > 100)
       throw std::invalid_argument(fmt::format("'{}' must be <= 100, got {}", name, value));
     m.*(found->member) = value * found->to_si;
   }

@@ -32,28 +32,28 @@ std::string realism_label(const ErrorModel& model);
 /// Gaussian drawn per trial (or per move / per image where stated).
 struct ErrorModel {
   RealismProfile profile = RealismProfile::kIdeal;
-  double hand_eye_m = 0;          ///< σ per axis: camera mount translation vision believes vs rendered
-  double hand_eye_rad = 0;        ///< σ per axis: camera mount rotation error
-  double focal_frac = 0;          ///< σ of the relative focal length error (fx and fy together)
-  double principal_px = 0;        ///< σ per axis of the principal point error
-  double distortion_k1 = 0;       ///< the lens's radial distortion k1 (fixed); vision assumes none
-  double arm_repeat_m = 0;        ///< σ per axis (x, y, z) of each move's end point
-  double arm_bias_m = 0;          ///< σ per axis (x, y, z) of the per-trial offset of the true end effector
-  double arm_bias_rad = 0;        ///< σ of the per-trial rotation about the base axis (and of r)
-  double camera_latency_s = 0;    ///< images show the world this long ago
-  double tactile_latency_s = 0;   ///< tactile images show the contact this long ago
-  double command_latency_s = 0;   ///< motion commands take effect this much later
-  double tactile_noise_m = 0;     ///< σ of depth noise on every pixel of the dome, per image
-  double tactile_blur_px = 0;     ///< σ (pixels) of the membrane's Gaussian blur
-  double tactile_shear_m_per_n = 0;  ///< image shift per newton of tangential load
-  double tactile_hysteresis = 0;  ///< fraction of the previous image's depth that persists
-  double tactile_gain_frac = 0;   ///< σ of the per-trial depth scale error of the sensor
-  double sensor_mount_m = 0;      ///< σ per axis of the dome's true offset vs its calibration
-  double object_size_m = 0;       ///< σ of each object's size error (its bounding radius)
-  double friction_field_frac = 0; ///< RMS relative variation of the table's friction over the area
-  double shadow_frac = 0;         ///< share of the light an object's shadow on the table takes away
-  double table_texture_frac = 0;  ///< contrast (amplitude of the relative brightness) of the table's texture
-  double end_effector_drawn = 0;  ///< 1: the camera image shows the end effector where it is in view
+  double hand_eye_m = 0;               ///< σ per axis: camera mount translation vision believes vs rendered
+  double hand_eye_rad = 0;             ///< σ per axis: camera mount rotation error
+  double focal_frac = 0;               ///< σ of the relative focal length error (fx and fy together)
+  double principal_px = 0;             ///< σ per axis of the principal point error
+  double distortion_k1 = 0;            ///< the lens's radial distortion k1 (fixed); vision assumes none
+  double arm_repeat_m = 0;             ///< σ per axis (x, y, z) of each move's end point
+  double arm_bias_m = 0;               ///< σ per axis (x, y, z) of the per-trial offset of the true end effector
+  double arm_bias_rad = 0;             ///< σ of the per-trial rotation about the base axis (and of r)
+  double camera_latency_s = 0;         ///< images show the world this long ago
+  double tactile_latency_s = 0;        ///< tactile images show the contact this long ago
+  double command_latency_s = 0;        ///< motion commands take effect this much later
+  double tactile_noise_m = 0;          ///< σ of depth noise on every pixel of the dome, per image
+  double tactile_blur_px = 0;          ///< σ (pixels) of the membrane's Gaussian blur
+  double tactile_shear_m_per_n = 0;    ///< image shift per newton of tangential load
+  double tactile_hysteresis = 0;       ///< fraction of the previous image's depth that persists
+  double tactile_gain_frac = 0;        ///< σ of the per-trial depth scale error of the sensor
+  double sensor_mount_m = 0;           ///< σ per axis of the dome's true offset vs its calibration
+  double object_size_m = 0;            ///< σ of each object's size error (its bounding radius)
+  double friction_field_frac = 0;      ///< RMS relative variation of the table's friction over the area
+  double shadow_frac = 0;              ///< share of the light an object's shadow on the table takes away
+  double table_texture_frac = 0;       ///< contrast (amplitude of the relative brightness) of the table's texture
+  double end_effector_drawn = 0;       ///< 1: the camera image shows the end effector where it is in view
   double glass_transparency_frac = 0;  ///< share of what lies behind a glass object that shows through it
 
   /// True when every source is zero: the simulator is the idealised one.
@@ -76,13 +76,12 @@ ErrorModel profile_defaults(RealismProfile profile);
 
 /// A profile's defaults with explicit attributes (XML names and units) on top. Throws
 /// std::invalid_argument naming an unknown attribute or a negative magnitude.
-ErrorModel make_error_model(RealismProfile profile,
-                            const std::vector<std::pair<std::string, double>>& overrides);
+ErrorModel make_error_model(RealismProfile profile, const std::vector<std::pair<std::string, double>>& overrides);
 
 /// The table's friction coefficient over the work area: mu(x, y) = mu0 (1 + a f(x, y)), f a sum
 /// of three seeded plane waves (wavelengths 0.1-0.4 m) with unit RMS; clamped to >= 0.
 struct FrictionField {
-  double amplitude = 0;  ///< a: RMS relative variation
+  double amplitude = 0;                    ///< a: RMS relative variation
   std::array<Eigen::Vector3d, 3> waves{};  ///< (kx rad/m, ky rad/m, phase rad)
   /// The factor 1 + a f(x, y) (>= 0); exactly 1 when amplitude is 0.
   double scale(double x_m, double y_m) const;

@@ -73,7 +73,8 @@ void parse_object(const XmlSource& src, const XMLElement& e, Scene& s) {
   o.defined_at = src.where(e);
   o.type = required_text(src, e, "type");
   if (!s.catalogue.find(o.type))
-    src.fail(e, "type", fmt::format("unknown object '{}' (catalogue {}: {})", o.type, s.catalogue.path, s.catalogue.names()));
+    src.fail(e, "type",
+             fmt::format("unknown object '{}' (catalogue {}: {})", o.type, s.catalogue.path, s.catalogue.names()));
   o.name = text_attr(e, "name").value_or(o.type);
   for (const auto& other : s.objects)
     if (other.name == o.name) src.fail(e, "name", fmt::format("duplicate object name '{}'", o.name));
@@ -97,7 +98,8 @@ void parse_wall(const XmlSource& src, const XMLElement& e, Scene& s) {
 /// An open box: four walls around an inner rectangle, with a centred gap of `opening_mm` in the
 /// side named by `opening` (+x, -x, +y, -y in the box frame; a gap as wide as the side removes it).
 void parse_box(const XmlSource& src, const XMLElement& e, Scene& s) {
-  check_attributes(src, e, {"name", "pose", "inner_x_mm", "inner_y_mm", "wall_mm", "height_mm", "opening", "opening_mm"});
+  check_attributes(src, e,
+                   {"name", "pose", "inner_x_mm", "inner_y_mm", "wall_mm", "height_mm", "opening", "opening_mm"});
   const std::string name = text_attr(e, "name").value_or("box");
   const geometry::Pose2 X_TB = pose2_attr(src, e, "pose");
   const double ix = mm_to_m(positive(src, e, "inner_x_mm", 0));
@@ -108,7 +110,12 @@ void parse_box(const XmlSource& src, const XMLElement& e, Scene& s) {
   if (opening != "+x" && opening != "-x" && opening != "+y" && opening != "-y")
     src.fail(e, "opening", fmt::format("expected +x, -x, +y or -y, got '{}'", opening));
   // Sides: (centre in box frame, length, rotation, name suffix).
-  struct Side { std::string id; Eigen::Vector2d c; double len; double rot; };
+  struct Side {
+    std::string id;
+    Eigen::Vector2d c;
+    double len;
+    double rot;
+  };
   const std::vector<Side> sides{{"+x", {ix / 2 + t / 2, 0}, iy + 2 * t, geometry::kPi / 2},
                                 {"-x", {-ix / 2 - t / 2, 0}, iy + 2 * t, geometry::kPi / 2},
                                 {"+y", {0, iy / 2 + t / 2}, ix, 0},
@@ -125,7 +132,10 @@ void parse_box(const XmlSource& src, const XMLElement& e, Scene& s) {
       s.walls.push_back(w);
     };
     const std::string suffix = side.id == "+x" ? "px" : side.id == "-x" ? "nx" : side.id == "+y" ? "py" : "ny";
-    if (side.id != opening) { add(side.c, side.len, suffix); continue; }
+    if (side.id != opening) {
+      add(side.c, side.len, suffix);
+      continue;
+    }
     const double inner_len = side.id[1] == 'x' ? iy : ix;
     const double gap = mm_to_m(number_attr(src, e, "opening_mm", inner_len * 1e3));
     if (gap <= 0 || gap > inner_len + 1e-9) src.fail(e, "opening_mm", "must be in (0, inner side length]");
@@ -153,8 +163,9 @@ void parse_camera(const XmlSource& src, const XMLElement& e, CameraSpec& c) {
 }
 
 void parse_tactile(const XmlSource& src, const XMLElement& e, TactileSpec& t) {
-  check_attributes(src, e, {"resolution_px", "dome_radius_mm", "full_scale_mm", "offset_mm", "stiffness_n_m",
-                            "damping_n_s_m", "friction", "noise_mm"});
+  check_attributes(src, e,
+                   {"resolution_px", "dome_radius_mm", "full_scale_mm", "offset_mm", "stiffness_n_m", "damping_n_s_m",
+                    "friction", "noise_mm"});
   t.resolution_px = int_attr(src, e, "resolution_px", 64);
   if (t.resolution_px < 8 || t.resolution_px > 256) src.fail(e, "resolution_px", "must be 8..256");
   t.dome_radius_m = mm_to_m(positive(src, e, "dome_radius_mm", 20));
@@ -169,8 +180,9 @@ void parse_tactile(const XmlSource& src, const XMLElement& e, TactileSpec& t) {
 }
 
 void parse_arm(const XmlSource& src, const XMLElement& e, ArmSpec& a) {
-  check_attributes(src, e, {"home", "max_speed_mm_s", "max_accel_mm_s2", "max_angular_speed_deg_s",
-                            "max_angular_accel_deg_s2", "push_height_mm"});
+  check_attributes(src, e,
+                   {"home", "max_speed_mm_s", "max_accel_mm_s2", "max_angular_speed_deg_s", "max_angular_accel_deg_s2",
+                    "push_height_mm"});
   if (e.Attribute("home")) {
     const auto v = tuple_attr(src, e, "home", 4);
     a.home = {mm_to_m(v[0]), mm_to_m(v[1]), mm_to_m(v[2]), deg_to_rad(v[3])};
@@ -239,8 +251,7 @@ Scene load_scene(const std::string& path) {
   if (s.solver_iterations < 1 || s.solver_iterations > 500) src.fail(*root, "solver_iterations", "must be 1..500");
 
   const XMLElement* cat = root->FirstChildElement("Catalogue");
-  const std::string cat_path = cat ? resolve(path, required_text(src, *cat, "path"))
-                                   : resolve(path, "../objects.xml");
+  const std::string cat_path = cat ? resolve(path, required_text(src, *cat, "path")) : resolve(path, "../objects.xml");
   try {
     s.catalogue = load_catalogue(cat_path);
   } catch (const InputError& err) {
@@ -249,11 +260,16 @@ Scene load_scene(const std::string& path) {
   }
   for (const XMLElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
-    if (tag == "Catalogue") check_attributes(src, *e, {"path"});
-    else if (tag == "Table") parse_table(src, *e, s.table);
-    else if (tag == "Object") parse_object(src, *e, s);
-    else if (tag == "Wall") parse_wall(src, *e, s);
-    else if (tag == "Box") parse_box(src, *e, s);
+    if (tag == "Catalogue")
+      check_attributes(src, *e, {"path"});
+    else if (tag == "Table")
+      parse_table(src, *e, s.table);
+    else if (tag == "Object")
+      parse_object(src, *e, s);
+    else if (tag == "Wall")
+      parse_wall(src, *e, s);
+    else if (tag == "Box")
+      parse_box(src, *e, s);
     else if (tag == "InitialPose" || tag == "Target") {
       check_attributes(src, *e, {"name", "pose"});
       NamedPose np{required_text(src, *e, "name"), pose2_attr(src, *e, "pose")};
@@ -271,24 +287,30 @@ Scene load_scene(const std::string& path) {
       s.randomisation.mass_scale = range_attr(src, *e, "mass_scale", Range{1, 1});
       if (s.randomisation.friction_scale.lo < 0) src.fail(*e, "friction_scale", "must be >= 0");
       if (s.randomisation.mass_scale.lo <= 0) src.fail(*e, "mass_scale", "must be > 0");
-    } else if (tag == "Camera") parse_camera(src, *e, s.camera);
-    else if (tag == "Tactile") parse_tactile(src, *e, s.tactile);
-    else if (tag == "Arm") parse_arm(src, *e, s.arm);
-    else if (tag == "Blackboard") parse_blackboard(src, *e, s);
-    else if (tag == "Realism") parse_realism(src, *e, s);
+    } else if (tag == "Camera")
+      parse_camera(src, *e, s.camera);
+    else if (tag == "Tactile")
+      parse_tactile(src, *e, s.tactile);
+    else if (tag == "Arm")
+      parse_arm(src, *e, s.arm);
+    else if (tag == "Blackboard")
+      parse_blackboard(src, *e, s);
+    else if (tag == "Realism")
+      parse_realism(src, *e, s);
     else
-      src.fail(*e, "", "unknown element (known: Catalogue, Table, Object, Wall, Box, InitialPose, Target, "
-                       "Perturbation, Randomisation, Camera, Tactile, Arm, Blackboard, Realism)");
+      src.fail(*e, "",
+               "unknown element (known: Catalogue, Table, Object, Wall, Box, InitialPose, Target, "
+               "Perturbation, Randomisation, Camera, Tactile, Arm, Blackboard, Realism)");
   }
   if (s.objects.empty()) src.fail(*root, "", "scene has no <Object>");
   return s;
 }
 
 void set_object_type(Scene& scene, std::size_t index, const std::string& type) {
-  if (index >= scene.objects.size())
-    throw InputError(fmt::format("{}: no object #{} in the scene", scene.path, index));
+  if (index >= scene.objects.size()) throw InputError(fmt::format("{}: no object #{} in the scene", scene.path, index));
   if (!scene.catalogue.find(type))
-    throw InputError(fmt::format("unknown object '{}' (catalogue {}: {})", type, scene.catalogue.path, scene.catalogue.names()));
+    throw InputError(
+        fmt::format("unknown object '{}' (catalogue {}: {})", type, scene.catalogue.path, scene.catalogue.names()));
   if (scene.objects[index].name == scene.objects[index].type) scene.objects[index].name = type;
   scene.objects[index].type = type;
 }
@@ -304,8 +326,7 @@ void set_realism_profile(Scene& scene, const std::string& profile) {
 }
 
 void set_object_at_initial_pose(Scene& scene, std::size_t index, const std::string& pose_name) {
-  if (index >= scene.objects.size())
-    throw InputError(fmt::format("{}: no object #{} in the scene", scene.path, index));
+  if (index >= scene.objects.size()) throw InputError(fmt::format("{}: no object #{} in the scene", scene.path, index));
   const NamedPose* p = scene.find_initial_pose(pose_name);
   if (!p) throw InputError(fmt::format("{}: no <InitialPose name=\"{}\">", scene.path, pose_name));
   auto& o = scene.objects[index];

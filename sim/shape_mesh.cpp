@@ -70,8 +70,10 @@ struct Clip {
     const double num = d - n.dot(o);
     if (std::abs(denom) < 1e-15) return num >= 0;
     const double t = num / denom;
-    if (denom < 0) t_in = std::max(t_in, t);
-    else t_out = std::min(t_out, t);
+    if (denom < 0)
+      t_in = std::max(t_in, t);
+    else
+      t_out = std::min(t_out, t);
     return t_in <= t_out;
   }
 };

@@ -32,8 +32,7 @@ TactileRenderOptions tactile_options(const TactileSpec& t) {
 
 }  // namespace
 
-SimRobot::SimRobot(Scene scene, std::uint64_t seed)
-    : SimRobot(scene, sample_objects(scene, seed), seed) {}
+SimRobot::SimRobot(Scene scene, std::uint64_t seed) : SimRobot(scene, sample_objects(scene, seed), seed) {}
 
 SimRobot::SimRobot(Scene scene, const std::vector<PlacedObject>& objects, std::uint64_t seed)
     : scene_(std::move(scene)),
@@ -57,11 +56,13 @@ SimRobot::SimRobot(Scene scene, const std::vector<PlacedObject>& objects, std::u
     camera_realism_.glass_transparency = m.glass_transparency_frac;
     camera_realism_.end_effector = m.end_effector_drawn != 0;
     if (m.table_texture_frac > 0)
-      camera_realism_.table_texture = make_table_texture(scene_.table, m.table_texture_frac, seed ^ 0x1f83d9abfb41bd6bULL);
+      camera_realism_.table_texture =
+          make_table_texture(scene_.table, m.table_texture_frac, seed ^ 0x1f83d9abfb41bd6bULL);
     membrane_.emplace(MembraneErrors{m.tactile_noise_m, m.tactile_blur_px, errors_.tactile_gain, m.tactile_hysteresis},
                       tactile_options(scene_.tactile), seed ^ 0x510e527fade682d1ULL);
   }
-  if (scene_.realism.distortion_k1 != 0) distortion_ = radial_distortion_maps(true_intrinsics_, scene_.realism.distortion_k1);
+  if (scene_.realism.distortion_k1 != 0)
+    distortion_ = radial_distortion_maps(true_intrinsics_, scene_.realism.distortion_k1);
 }
 
 geometry::Pose4 SimRobot::true_flange(const geometry::Pose4& p, double t_s) const {
@@ -130,11 +131,15 @@ void SimRobot::apply_due_commands() {
     const Pending p = pending_.front();
     pending_.pop_front();
     robot::CommandResult r = robot::CommandResult::ok();
-    if (p.kind == Pending::Kind::kLinear) r = start_linear(p.target, p.speed_m_s);
-    else if (p.kind == Pending::Kind::kVelocity) r = arm_.move_velocity(p.twist, now);
-    else arm_.stop(now);
-    if (!r) late_refusal_ = fmt::format("a command refused when it arrived ({:.0f} ms late): {}",
-                                        scene_.realism.command_latency_s * 1e3, r.reason);
+    if (p.kind == Pending::Kind::kLinear)
+      r = start_linear(p.target, p.speed_m_s);
+    else if (p.kind == Pending::Kind::kVelocity)
+      r = arm_.move_velocity(p.twist, now);
+    else
+      arm_.stop(now);
+    if (!r)
+      late_refusal_ = fmt::format("a command refused when it arrived ({:.0f} ms late): {}",
+                                  scene_.realism.command_latency_s * 1e3, r.reason);
   }
 }
 
@@ -152,7 +157,8 @@ std::string SimRobot::fault() const {
 
 robot::CameraCalibration SimRobot::camera_calibration() const {
   robot::CameraCalibration c;
-  c.intrinsics = geometry::PinholeIntrinsics::from_fov(scene_.camera.width_px, scene_.camera.height_px, scene_.camera.fov_rad);
+  c.intrinsics =
+      geometry::PinholeIntrinsics::from_fov(scene_.camera.width_px, scene_.camera.height_px, scene_.camera.fov_rad);
   c.X_FlangeCamera = geometry::downward_camera_mount(scene_.camera.p_FlangeCamera_m);
   return c;
 }
@@ -190,7 +196,8 @@ CellSnapshot SimRobot::snapshot_ago(double latency_s) const {
   const std::uint64_t oldest = recorded_ > history_.size() ? recorded_ - history_.size() : 0;
   const std::uint64_t k = recorded_ - 1 >= oldest + lag ? recorded_ - 1 - lag : oldest;
   const Moment& m = history_[k % history_.size()];
-  for (std::size_t i = 0; i < cell.objects.size() && i < m.objects.size(); ++i) cell.objects[i].X_TableObject = m.objects[i];
+  for (std::size_t i = 0; i < cell.objects.size() && i < m.objects.size(); ++i)
+    cell.objects[i].X_TableObject = m.objects[i];
   cell.flange = m.flange;
   cell.X_TableSensor = sensor_frame(m.flange, world_->tactile().p_FlangeDomeCentre_m);
   return cell;

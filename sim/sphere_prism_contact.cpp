@@ -6,8 +6,9 @@
 
 namespace c2f::sim {
 
-std::optional<SpherePrismContact> sphere_prism_contact(const std::vector<Eigen::Vector2d>& footprint_m, double half_height_m,
-                                                       const Eigen::Vector3d& p_B_m, double radius_m) {
+std::optional<SpherePrismContact> sphere_prism_contact(const std::vector<Eigen::Vector2d>& footprint_m,
+                                                       double half_height_m, const Eigen::Vector3d& p_B_m,
+                                                       double radius_m) {
   const Eigen::Vector2d p = p_B_m.head<2>();
   const std::size_t n = footprint_m.size();
   // Nearest point of the polygon to p, and the face the centre is least deep behind (for a
@@ -22,7 +23,7 @@ std::optional<SpherePrismContact> sphere_prism_contact(const std::vector<Eigen::
     const Eigen::Vector2d& b = footprint_m[(i + 1) % n];
     const Eigen::Vector2d e = b - a;
     const Eigen::Vector2d u = Eigen::Vector2d(e.y(), -e.x()).normalized();  // outward
-    const double behind = u.dot(a - p);  // > 0: p is inside this edge's half-plane
+    const double behind = u.dot(a - p);                                     // > 0: p is inside this edge's half-plane
     if (behind < 0) inside_xy = false;
     if (behind < least_depth) {
       least_depth = behind;

@@ -26,7 +26,8 @@ struct SpherePrismContact {
 /// prism {(x, y, z): (x, y) in footprint_m, |z| <= half_height_m}, or nullopt if they do not
 /// overlap (or only touch). footprint_m: convex, counter-clockwise, at least three vertices.
 /// A centre inside the prism leaves through the nearest face.
-std::optional<SpherePrismContact> sphere_prism_contact(const std::vector<Eigen::Vector2d>& footprint_m, double half_height_m,
-                                                       const Eigen::Vector3d& p_B_m, double radius_m);
+std::optional<SpherePrismContact> sphere_prism_contact(const std::vector<Eigen::Vector2d>& footprint_m,
+                                                       double half_height_m, const Eigen::Vector3d& p_B_m,
+                                                       double radius_m);
 
 }  // namespace c2f::sim

@@ -34,10 +34,10 @@ class TactileMembrane {
   MembraneErrors errors_;
   TactileRenderOptions options_;
   std::mt19937_64 rng_;
-  cv::Mat disc_;  ///< CV_32FC1, 1 on the dome's disc
+  cv::Mat disc_;                          ///< CV_32FC1, 1 on the dome's disc
   cv::Mat membrane_bank_, contact_bank_;  ///< Gaussian noise (metres), already scaled by its sigma
-  cv::Mat previous_m_;  ///< CV_32FC1
-  cv::Mat work_m_, noise_, positive_;  ///< buffers, reused
+  cv::Mat previous_m_;                    ///< CV_32FC1
+  cv::Mat work_m_, noise_, positive_;     ///< buffers, reused
 };
 
 }  // namespace c2f::sim

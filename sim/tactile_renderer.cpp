@@ -59,8 +59,8 @@ struct Solid {
   bool misses_block(double y0, double y1, double z0, double z1, double t_max) const {
     for (const Plane& p : bounds) {
       // Inside the plane's half-space: c0 + cy y + cz z - denom t >= 0.
-      const double g = p.c0 + std::max(p.cy * y0, p.cy * y1) + std::max(p.cz * z0, p.cz * z1) +
-                       std::max(0.0, -p.denom * t_max);
+      const double g =
+          p.c0 + std::max(p.cy * y0, p.cy * y1) + std::max(p.cz * z0, p.cz * z1) + std::max(0.0, -p.denom * t_max);
       if (g < -1e-9) return true;
     }
     return false;
@@ -81,8 +81,10 @@ struct Solid {
         continue;
       }
       const double t = num / p.denom;
-      if (p.denom < 0) t_in = std::max(t_in, t);
-      else t_out = std::min(t_out, t);
+      if (p.denom < 0)
+        t_in = std::max(t_in, t);
+      else
+        t_out = std::min(t_out, t);
       if (t_in > t_out) return -1.0;
     }
     return t_in;
@@ -105,8 +107,10 @@ cv::Mat tactile_depth_map(const CellSnapshot& cell, const Eigen::Isometry3d& X_T
     const double bound = std::hypot(spec.bounding_radius_m(), half_h);
     if ((centre - p_TS).norm() > bound + R) return;
     Solid s;
-    if (own) s.owned = spec;
-    else s.spec = &spec;
+    if (own)
+      s.owned = spec;
+    else
+      s.spec = &spec;
     s.X_OS = X_TO.inverse() * X_TS;
     s.prepare(R);
     solids.push_back(std::move(s));

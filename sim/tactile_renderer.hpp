@@ -21,7 +21,8 @@ struct TactileRenderOptions {
 /// pixel shows the indentation at its centre minus the shift (the map moved by the shift along
 /// y_S, z_S: the membrane's shear), sampled exactly.
 cv::Mat tactile_depth_map(const CellSnapshot& cell, const Eigen::Isometry3d& X_TableSensor,
-                          const TactileRenderOptions& options, const Eigen::Vector2d& shift_yz_m = Eigen::Vector2d::Zero());
+                          const TactileRenderOptions& options,
+                          const Eigen::Vector2d& shift_yz_m = Eigen::Vector2d::Zero());
 
 /// The 8-bit image of a depth map: round(255 * min(delta / full_scale, 1)), with the options'
 /// contact noise (where delta > 0) drawn from `rng`.
@@ -29,10 +30,10 @@ cv::Mat tactile_image_from_depth(const cv::Mat& depth_m, const TactileRenderOpti
 
 /// The membrane's errors (realism.hpp), made in the depth map rather than in an estimate.
 struct MembraneErrors {
-  double noise_sigma_m = 0;   ///< Gaussian noise on every pixel of the dome's disc
-  double blur_sigma_px = 0;   ///< Gaussian blur of the indentation
-  double gain = 1;            ///< depth scale error of the sensor
-  double hysteresis = 0;      ///< fraction of the previous image's indentation that persists
+  double noise_sigma_m = 0;  ///< Gaussian noise on every pixel of the dome's disc
+  double blur_sigma_px = 0;  ///< Gaussian blur of the indentation
+  double gain = 1;           ///< depth scale error of the sensor
+  double hysteresis = 0;     ///< fraction of the previous image's indentation that persists
 };
 
 /// The depth map as the sensor reports it: shifted by the shear `shear_yz_m` (the membrane's

@@ -78,7 +78,10 @@ void ensure_ode_initialised() {
 }
 
 World::World(const Scene& scene, const std::vector<PlacedObject>& objects)
-    : step_s_(scene.step_s), table_(scene.table), walls_(scene.walls), tactile_(scene.tactile),
+    : step_s_(scene.step_s),
+      table_(scene.table),
+      walls_(scene.walls),
+      tactile_(scene.tactile),
       flange_(scene.arm.home) {
   ensure_ode_initialised();
   world_ = dWorldCreate();
@@ -177,8 +180,8 @@ void World::add_object(const PlacedObject& placed, int index) {
       b->planes.insert(b->planes.end(), {nrm.x(), nrm.y(), 0, nrm.dot(p)});
       b->polygons.insert(b->polygons.end(), {4u, k, (k + 1) % n, n + (k + 1) % n, n + k});
     }
-    b->geom = dCreateConvex(space_, b->planes.data(), static_cast<unsigned>(b->planes.size() / 4),
-                            b->points.data(), 2 * n, b->polygons.data());
+    b->geom = dCreateConvex(space_, b->planes.data(), static_cast<unsigned>(b->planes.size() / 4), b->points.data(),
+                            2 * n, b->polygons.data());
     prism_mass(m, s.footprint_m, s.height_m, s.mass_kg);
     b->com_height_m = hz;
     b->flat_support = flat_support_vertices(s.footprint_m);
@@ -295,10 +298,12 @@ void World::collide_pair(dGeomID ga, dGeomID gb) {
     pairs_.push_back({ga, gb, 0, -1});
     return;
   }
-  if (contact_geoms_.size() < contact_geom_count_ + kMaxContactsPerPair) contact_geoms_.resize(contact_geom_count_ + kMaxContactsPerPair);
+  if (contact_geoms_.size() < contact_geom_count_ + kMaxContactsPerPair)
+    contact_geoms_.resize(contact_geom_count_ + kMaxContactsPerPair);
   dContactGeom* cg = contact_geoms_.data() + contact_geom_count_;
-  const int n = gb == dome_ && dGeomGetClass(ga) == dConvexClass ? collide_dome_prism(oa, cg)
-                                                                 : dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
+  const int n = gb == dome_ && dGeomGetClass(ga) == dConvexClass
+                    ? collide_dome_prism(oa, cg)
+                    : dCollide(ga, gb, kMaxContactsPerPair, cg, sizeof(dContactGeom));
   if (n == 0) return;
   if (t_other->kind == Kind::kSensor || t_other->kind == Kind::kObject) {
     dBodyEnable(oa.body);
@@ -339,7 +344,8 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
   const Body& oa = *objects_[static_cast<std::size_t>(ta->object_index)];
   double mu = oa.spec.friction;
   if (tb->kind == Kind::kTable) mu = std::sqrt(oa.spec.friction * table_.friction);
-  if (tb->kind == Kind::kObject) mu = std::sqrt(oa.spec.friction * objects_[static_cast<std::size_t>(tb->object_index)]->spec.friction);
+  if (tb->kind == Kind::kObject)
+    mu = std::sqrt(oa.spec.friction * objects_[static_cast<std::size_t>(tb->object_index)]->spec.friction);
   if (sensor) mu = tactile_.friction;
   const bool table_field = tb->kind == Kind::kTable && table_.friction_field.amplitude != 0;
   dBodyID ba = dGeomGetBody(ga), bb = dGeomGetBody(gb);
@@ -369,7 +375,8 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
     c.surface.mode = dContactApprox1;
     c.surface.mu = mu;
     if (table_field) {  // the table's friction where this contact is (realism.hpp's FrictionField)
-      c.surface.mu = std::sqrt(oa.spec.friction * table_.friction * table_.friction_field.scale(cg[i].pos[0], cg[i].pos[1]));
+      c.surface.mu =
+          std::sqrt(oa.spec.friction * table_.friction * table_.friction_field.scale(cg[i].pos[0], cg[i].pos[1]));
     }
     if (sensor) {
       c.surface.mode |= dContactSoftERP | dContactSoftCFM;
@@ -401,7 +408,8 @@ void World::add_contacts(dGeomID ga, dGeomID gb, const dContactGeom* cg, int n) 
     dJointID j = dJointCreateContact(world_, contacts_, &c);
     dJointAttach(j, ba, bb);
     if (!sensor) ++stats_.object_contacts;
-    if (sensor && feedback_count_ < kMaxSensorFeedback) dJointSetFeedback(j, &feedback_[static_cast<std::size_t>(feedback_count_++)]);
+    if (sensor && feedback_count_ < kMaxSensorFeedback)
+      dJointSetFeedback(j, &feedback_[static_cast<std::size_t>(feedback_count_++)]);
   }
 }
 
@@ -413,8 +421,10 @@ bool World::rests_flat(const Body& b, const dContactGeom* cg, int n) const {
   X_TB.linear() << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
   X_TB.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   std::array<Eigen::Vector3d, kMaxContactsPerPair> points_T;
-  for (int i = 0; i < n; ++i) points_T[static_cast<std::size_t>(i)] = Eigen::Vector3d(cg[i].pos[0], cg[i].pos[1], cg[i].pos[2]);
-  return are_bottom_vertices(b.spec.footprint_m, b.com_height_m, X_TB, std::span(points_T.data(), static_cast<std::size_t>(n)));
+  for (int i = 0; i < n; ++i)
+    points_T[static_cast<std::size_t>(i)] = Eigen::Vector3d(cg[i].pos[0], cg[i].pos[1], cg[i].pos[2]);
+  return are_bottom_vertices(b.spec.footprint_m, b.com_height_m, X_TB,
+                             std::span(points_T.data(), static_cast<std::size_t>(n)));
 }
 
 std::string ContactStats::deepest_pair() const {
@@ -439,7 +449,8 @@ void World::step() {
       add_contacts(p.object_geom, p.other_geom, contact_geoms_.data() + p.first, p.count);
     } else if (dBodyIsEnabled(dGeomGetBody(p.object_geom))) {  // woken in this pass
       dContactGeom cg[kMaxContactsPerPair];
-      add_contacts(p.object_geom, p.other_geom, cg, dCollide(p.object_geom, p.other_geom, kMaxContactsPerPair, cg, sizeof(dContactGeom)));
+      add_contacts(p.object_geom, p.other_geom, cg,
+                   dCollide(p.object_geom, p.other_geom, kMaxContactsPerPair, cg, sizeof(dContactGeom)));
     }
   }
   // ODE's quick step reorders constraints with its process-wide generator: reseed it per step

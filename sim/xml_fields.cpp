@@ -5,19 +5,16 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string_view>
-#include <cmath>
 
 namespace c2f::sim {
 
-std::string XmlSource::where(const tinyxml2::XMLElement& e) const {
-  return fmt::format("{}:{}", path, e.GetLineNum());
-}
+std::string XmlSource::where(const tinyxml2::XMLElement& e) const { return fmt::format("{}:{}", path, e.GetLineNum()); }
 
-void XmlSource::fail(const tinyxml2::XMLElement& e, const std::string& field,
-                     const std::string& message) const {
+void XmlSource::fail(const tinyxml2::XMLElement& e, const std::string& field, const std::string& message) const {
   if (field.empty()) throw InputError(fmt::format("{}: <{}>: {}", where(e), e.Name(), message));
   throw InputError(fmt::format("{}: <{}> '{}': {}", where(e), e.Name(), field, message));
 }
@@ -33,7 +30,8 @@ std::string parse_error_words(const tinyxml2::XMLDocument& doc) {
   switch (doc.ErrorID()) {
     case tinyxml2::XML_ERROR_PARSING_ELEMENT:
       return fmt::format("{} is not closed, or its content is malformed", element);
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return fmt::format("malformed attribute in {} (unquoted value?)", element);
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return fmt::format("malformed attribute in {} (unquoted value?)", element);
     case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return fmt::format("closing tag does not match {}", element);
     case tinyxml2::XML_ERROR_PARSING_COMMENT: return "unterminated comment (<!-- without -->)";
     case tinyxml2::XML_ERROR_PARSING: return "the file ends inside an element (truncated?), or has stray markup";
@@ -110,8 +108,7 @@ double number_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const ch
   return *v;
 }
 
-int int_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const char* name,
-             std::optional<int> default_value) {
+int int_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const char* name, std::optional<int> default_value) {
   const double v = number_attr(src, e, name, default_value ? std::optional<double>(*default_value) : std::nullopt);
   if (v != std::floor(v) || std::abs(v) > 1e9) src.fail(e, name, fmt::format("expected an integer, got {}", v));
   return static_cast<int>(v);
@@ -137,8 +134,8 @@ Range range_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const char
   return {*lo, *hi};
 }
 
-std::vector<double> tuple_attr(const XmlSource& src, const tinyxml2::XMLElement& e,
-                               const char* name, std::size_t count) {
+std::vector<double> tuple_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const char* name,
+                               std::size_t count) {
   const std::string text = required_text(src, e, name);
   auto v = parse_tuple(text);
   if (!v) src.fail(e, name, fmt::format("expected numbers separated by ';', got '{}'", text));
@@ -147,8 +144,7 @@ std::vector<double> tuple_attr(const XmlSource& src, const tinyxml2::XMLElement&
   return *v;
 }
 
-void check_attributes(const XmlSource& src, const tinyxml2::XMLElement& e,
-                      const std::vector<std::string>& allowed) {
+void check_attributes(const XmlSource& src, const tinyxml2::XMLElement& e, const std::vector<std::string>& allowed) {
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
     if (std::find(allowed.begin(), allowed.end(), a->Name()) == allowed.end()) {
       std::string known;

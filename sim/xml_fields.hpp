@@ -23,8 +23,7 @@ struct Range {
 struct XmlSource {
   std::string path;
   std::string where(const tinyxml2::XMLElement& e) const;  // "path:line"
-  [[noreturn]] void fail(const tinyxml2::XMLElement& e, const std::string& field,
-                         const std::string& message) const;
+  [[noreturn]] void fail(const tinyxml2::XMLElement& e, const std::string& field, const std::string& message) const;
 };
 
 /// Loads an XML document; throws InputError naming the file (and line) when it cannot.
@@ -44,8 +43,8 @@ Range range_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const char
                  std::optional<Range> default_value = std::nullopt);
 
 /// "a;b;c" with exactly `count` numbers (count 0: any number >= 1).
-std::vector<double> tuple_attr(const XmlSource& src, const tinyxml2::XMLElement& e,
-                               const char* name, std::size_t count);
+std::vector<double> tuple_attr(const XmlSource& src, const tinyxml2::XMLElement& e, const char* name,
+                               std::size_t count);
 
 /// Parses one number with no trailing garbage; nullopt on failure.
 std::optional<double> parse_number(const std::string& text);
@@ -53,7 +52,6 @@ std::optional<double> parse_number(const std::string& text);
 std::optional<std::vector<double>> parse_tuple(const std::string& text);
 
 /// Rejects attributes not in `allowed`, suggesting nothing fancy: names the bad one.
-void check_attributes(const XmlSource& src, const tinyxml2::XMLElement& e,
-                      const std::vector<std::string>& allowed);
+void check_attributes(const XmlSource& src, const tinyxml2::XMLElement& e, const std::vector<std::string>& allowed);
 
 }  // namespace c2f::sim

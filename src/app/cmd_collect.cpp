@@ -1,6 +1,6 @@
 // `c2f collect coarse|tactile`: self-supervised datasets from the simulator (issue 4).
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 #include <memory>
 
 #include "app/coarse_data.hpp"
@@ -34,19 +34,21 @@ int collect_coarse_command(const CollectOptions& o) {
   options.lines_per_object = o.n > 0 ? o.n : 300;
   options.g_views_per_object = o.g_views;
   options.seed = o.seed;
-  fmt::print(stderr, "collecting coarse data: {} objects, {} lines through D and {} views on G each\n",
-             objects.size(), options.lines_per_object, options.g_views_per_object);
+  fmt::print(stderr, "collecting coarse data: {} objects, {} lines through D and {} views on G each\n", objects.size(),
+             options.lines_per_object, options.g_views_per_object);
   const CoarseDataset data = collect_coarse(scene, objects, options, true);
   const std::string out = o.out.empty() ? "models/datasets/coarse.yml.gz" : o.out;
   ensure_parent(out);
   cv::FileStorage fs(out, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw UsageError(fmt::format("{}: cannot write", out));
-  fs << "kind" << "coarse" << "seed" << static_cast<int>(o.seed);
+  fs << "kind"
+     << "coarse"
+     << "seed" << static_cast<int>(o.seed);
   fs << "d_features" << data.d_features << "d_labels" << data.d_labels;
   fs << "g_features" << data.g_features << "g_labels" << data.g_labels;
   fs << "g_calibration" << data.g_calibration;
-  fmt::print("wrote {}: D {} views, G {} views ({} views without a blob skipped)\n", out,
-             data.d_features.rows, data.g_features.rows, data.skipped);
+  fmt::print("wrote {}: D {} views, G {} views ({} views without a blob skipped)\n", out, data.d_features.rows,
+             data.g_features.rows, data.skipped);
   return kExitSuccess;
 }
 
@@ -67,7 +69,9 @@ int collect_tactile_command(const CollectOptions& o) {
   ensure_parent(out);
   cv::FileStorage fs(out, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw UsageError(fmt::format("{}: cannot write", out));
-  fs << "kind" << "tactile" << "seed" << static_cast<int>(o.seed);
+  fs << "kind"
+     << "tactile"
+     << "seed" << static_cast<int>(o.seed);
   fs << "features" << features << "labels" << labels << "contact_kinds" << kinds;
   fmt::print("wrote {}: {} contacts\n", out, samples.size());
   return kExitSuccess;
@@ -78,8 +82,7 @@ void add_common(CLI::App* cmd, CollectOptions& o) {
       ->capture_default_str();
   cmd->add_option("--catalogue", o.catalogue, "Object catalogue replacing the scene's");
   cmd->add_option("--objects", o.objects, "Comma-separated object names (default: all in the catalogue)");
-  cmd->add_option("--seed", o.seed, "Random seed")->capture_default_str()
-      ->check(seed_range());
+  cmd->add_option("--seed", o.seed, "Random seed")->capture_default_str()->check(seed_range());
 }
 
 }  // namespace
@@ -89,22 +92,23 @@ void add_collect_command(CLI::App& app, CommandContext& context) {
   cmd->require_subcommand(1);
   auto options = std::make_shared<CollectOptions>();
 
-  CLI::App* coarse = cmd->add_subcommand("coarse", "Camera views in region D and on plane G, labelled with the bottleneck transform");
+  CLI::App* coarse =
+      cmd->add_subcommand("coarse", "Camera views in region D and on plane G, labelled with the bottleneck transform");
   add_common(coarse, *options);
   coarse->add_option("--n", options->n, "Straight lines through region D per object (5 views each; default 300)");
   coarse->add_option("--g-views", options->g_views, "Views on plane G per object")->capture_default_str();
   coarse->add_option("--out", options->out, "Output file (default models/datasets/coarse.yml.gz)");
-  coarse->callback([options, &context] {
-    run_reporting_errors(context, [&] { return collect_coarse_command(*options); });
-  });
+  coarse->callback(
+      [options, &context] { run_reporting_errors(context, [&] { return collect_coarse_command(*options); }); });
 
-  CLI::App* tactile = cmd->add_subcommand("tactile", "Random tactile contacts (faces, edges, curved surfaces), depth 0-5 mm, angle +-45 deg");
+  CLI::App* tactile =
+      cmd->add_subcommand("tactile",
+                          "Random tactile contacts (faces, edges, curved surfaces), depth 0-5 mm, angle +-45 deg");
   add_common(tactile, *options);
   tactile->add_option("--n", options->n, "Number of contacts (default 6000)");
   tactile->add_option("--out", options->out, "Output file (default models/datasets/tactile.yml.gz)");
-  tactile->callback([options, &context] {
-    run_reporting_errors(context, [&] { return collect_tactile_command(*options); });
-  });
+  tactile->callback(
+      [options, &context] { run_reporting_errors(context, [&] { return collect_tactile_command(*options); }); });
 }
 
 }  // namespace c2f::app

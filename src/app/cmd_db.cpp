@@ -14,9 +14,9 @@
 #include "db/export.hpp"
 #include "db/json.hpp"
 #include "db/merge.hpp"
-#include "viz/plot_trial.hpp"
 #include "db/queries.hpp"
 #include "db/tables.hpp"
+#include "viz/plot_trial.hpp"
 #include "viz/timeline.hpp"
 
 namespace c2f::app {
@@ -178,7 +178,8 @@ void export_rows(db::Database& database, const DbOptions& options) {
     if (!options.export_trial) throw db::DbError("--btlog FILE needs the TRIAL id: c2f db export TRIAL --btlog FILE");
     if (options.btlog.empty()) throw db::DbError("a TRIAL id is exported with --btlog FILE only");
     const std::size_t n = export_trial_btlog(database, *options.export_trial, options.btlog);
-    if (options.json) return print_json({{"trial", *options.export_trial}, {"btlog", options.btlog}, {"transitions", n}});
+    if (options.json)
+      return print_json({{"trial", *options.export_trial}, {"btlog", options.btlog}, {"transitions", n}});
     return fmt::print("wrote {} (trial {}, {} transitions)\n", options.btlog, *options.export_trial, n);
   }
   if (options.run_id) db::require_run(database, *options.run_id);
@@ -238,7 +239,8 @@ void add_merge_command(CLI::App& db_cmd, CommandContext& context) {
     bool json = false;
   };
   auto o = std::make_shared<MergeOptions>();
-  CLI::App* cmd = db_cmd.add_subcommand("merge", "Copy the runs of databases (e.g. a sweep's shards) into OUT, atomically");
+  CLI::App* cmd =
+      db_cmd.add_subcommand("merge", "Copy the runs of databases (e.g. a sweep's shards) into OUT, atomically");
   cmd->add_option("out", o->out, "The database to merge into (created if missing)")->required();
   cmd->add_option("inputs", o->inputs, "The databases to copy from")->required()->expected(1, -1);
   cmd->add_flag("--json", o->json, "Machine-readable output");
@@ -249,13 +251,20 @@ void add_merge_command(CLI::App& db_cmd, CommandContext& context) {
       std::string sweep_text;
       if (r.sweep_command) {
         const bool complete = static_cast<int>(r.shards.size()) == r.shard_count;
-        sweep = {{"command", *r.sweep_command}, {"shard_count", r.shard_count}, {"shards", r.shards}, {"complete", complete}};
+        sweep = {{"command", *r.sweep_command},
+                 {"shard_count", r.shard_count},
+                 {"shards", r.shards},
+                 {"complete", complete}};
         sweep_text = fmt::format("; sweep `{}`: shards {} of {}{}", *r.sweep_command, fmt::join(r.shards, ","),
                                  r.shard_count, complete ? " (complete)" : " (incomplete)");
       }
       if (o->json) {
-        print_json({{"out", r.out_path}, {"runs_copied", r.runs_copied}, {"trials_copied", r.trials_copied},
-                    {"runs", r.runs_total}, {"trials", r.trials_total}, {"sweep", sweep}});
+        print_json({{"out", r.out_path},
+                    {"runs_copied", r.runs_copied},
+                    {"trials_copied", r.trials_copied},
+                    {"runs", r.runs_total},
+                    {"trials", r.trials_total},
+                    {"sweep", sweep}});
       } else {
         fmt::print("merged {} run(s), {} trial(s) into {} (now {} runs, {} trials){}\n", r.runs_copied, r.trials_copied,
                    r.out_path, r.runs_total, r.trials_total, sweep_text);
@@ -294,8 +303,8 @@ void add_db_command(CLI::App& app, CommandContext& context) {
   summary_cmd->add_flag("--one-sided", options->one_sided,
                         "Table III: p that the multi-stage error is smaller (default: two-sided)");
 
-  CLI::App* export_cmd = add_query(*db_cmd, context, options, "export", "A table or view as CSV (or --json)",
-                                   export_rows);
+  CLI::App* export_cmd =
+      add_query(*db_cmd, context, options, "export", "A table or view as CSV (or --json)", export_rows);
   export_cmd->add_flag("--csv", options->csv, "CSV (the default)");
   export_cmd->add_option("--table", options->export_table, "Table or view")
       ->capture_default_str()
@@ -303,42 +312,47 @@ void add_db_command(CLI::App& app, CommandContext& context) {
   export_cmd->add_option("--run", options->run_id, "Only this run");
   export_cmd->add_option("-o,--output", options->output, "Write to this file instead of stdout");
   export_cmd->add_option("trial", options->export_trial, "With --btlog: the trial to export");
-  export_cmd->add_option("--btlog", options->btlog, "Write the trial's tree and transitions as a Groot2 replay (.btlog)");
+  export_cmd->add_option("--btlog", options->btlog,
+                         "Write the trial's tree and transitions as a Groot2 replay (.btlog)");
 
   CLI::App* plot_cmd = add_query(*db_cmd, context, options, "plot", "Picture of a trial: object, sensor path by stage",
                                  [](db::Database& database, const DbOptions& o) {
                                    const db::TrialRow trial = db::get_trial(database, o.trial_id);
-                                   picture("plot", o, viz::render_trial(trial, db::trial_samples(database, trial.id),
-                                                                       o.size_px, db::trial_objects(database, trial.id)));
+                                   picture("plot", o,
+                                           viz::render_trial(trial, db::trial_samples(database, trial.id), o.size_px,
+                                                             db::trial_objects(database, trial.id)));
                                  });
   plot_cmd->add_option("trial", options->trial_id, "Trial id")->required();
   plot_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
-  plot_cmd->add_option("--size", options->size_px, "Picture size in pixels")->capture_default_str()->check(CLI::Range(120, 4000));
+  plot_cmd->add_option("--size", options->size_px, "Picture size in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(120, 4000));
 
   CLI::App* grid_cmd = add_query(*db_cmd, context, options, "grid", "Trial pictures of a run: objects × positions",
                                  [](db::Database& database, const DbOptions& o) {
-                                   picture("grid", o,
-                                           viz::render_grid(database, *o.run_id, o.method, o.cell_px));
+                                   picture("grid", o, viz::render_grid(database, *o.run_id, o.method, o.cell_px));
                                  });
   grid_cmd->add_option("--run", options->run_id, "The run")->required();
   grid_cmd->add_option("--method", options->method, "Only this method (default: multi if present)");
   grid_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
-  grid_cmd->add_option("--cell", options->cell_px, "Cell size in pixels")->capture_default_str()->check(CLI::Range(120, 1000));
+  grid_cmd->add_option("--cell", options->cell_px, "Cell size in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(120, 1000));
 
-  CLI::App* timeline_cmd = add_query(
-      *db_cmd, context, options, "timeline", "Node states of a trial over time",
-      [](db::Database& database, const DbOptions& o) {
-        const db::TrialRow trial = db::get_trial(database, o.trial_id);
-        const auto [title, detail] = viz::trial_title(trial);
-        picture("timeline", o,
-                viz::render_timeline(db::trial_transitions(database, trial.id), trial.result.sim_time_s, o.width_px,
-                                    title, detail));
-      });
+  CLI::App* timeline_cmd =
+      add_query(*db_cmd, context, options, "timeline", "Node states of a trial over time",
+                [](db::Database& database, const DbOptions& o) {
+                  const db::TrialRow trial = db::get_trial(database, o.trial_id);
+                  const auto [title, detail] = viz::trial_title(trial);
+                  picture("timeline", o,
+                          viz::render_timeline(db::trial_transitions(database, trial.id), trial.result.sim_time_s,
+                                               o.width_px, title, detail));
+                });
   timeline_cmd->add_option("trial", options->trial_id, "Trial id")->required();
-  timeline_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")
-      ->required()
-      ->check(image_path());
-  timeline_cmd->add_option("--width", options->width_px, "Width in pixels")->capture_default_str()->check(CLI::Range(400, 8000));
+  timeline_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
+  timeline_cmd->add_option("--width", options->width_px, "Width in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(400, 8000));
 
   add_merge_command(*db_cmd, context);
 

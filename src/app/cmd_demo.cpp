@@ -26,8 +26,7 @@ void add_demo_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--no-db", o->no_db, "Do not log to the trial database");
   cmd->add_option("--plot", o->plot_file, "Picture to write")->capture_default_str()->check(picture_path());
   cmd->add_option("--video", o->video_file, "Also write a video (H.264 .mp4)")->check(video_path());
-  cmd->add_option("--seed", o->seed, "Seed of the scene's randomisation")->capture_default_str()
-      ->check(seed_range());
+  cmd->add_option("--seed", o->seed, "Seed of the scene's randomisation")->capture_default_str()->check(seed_range());
   add_realism_option(*cmd, o->realism);
   cmd->callback([o, &context] {
     RunRequest request;

@@ -1,8 +1,8 @@
 // `c2f eval coarse|tactile [--json]`: perception accuracy against simulator ground truth
 // (issue 4's acceptance measurements).
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -112,16 +112,18 @@ int eval_coarse_command(const EvalOptions& o) {
     entry["size_mm"] = size.json();
     out["objects"][spec.name] = entry;
     if (!o.json) {
-      fmt::print("{:<10} x {:.2f} ± {:.2f} mm, y {:.2f} ± {:.2f} mm, theta {}, size {:.2f} ± {:.2f} mm"
-                 " | end effector to bottleneck {:.2f} mm, {:.1f} steps ({} of {} trials)\n",
-                 spec.name, x.mean(), x.stddev(), y.mean(), y.stddev(),
-                 spec.symmetry() ? fmt::format("{:.2f} ± {:.2f} deg", theta.mean(), theta.stddev()) : "n/a",
-                 size.mean(), size.stddev(), bottleneck.mean(), steps.mean(), x.values.size(), n);
+      fmt::print(
+          "{:<10} x {:.2f} ± {:.2f} mm, y {:.2f} ± {:.2f} mm, theta {}, size {:.2f} ± {:.2f} mm"
+          " | end effector to bottleneck {:.2f} mm, {:.1f} steps ({} of {} trials)\n",
+          spec.name, x.mean(), x.stddev(), y.mean(), y.stddev(),
+          spec.symmetry() ? fmt::format("{:.2f} ± {:.2f} deg", theta.mean(), theta.stddev()) : "n/a", size.mean(),
+          size.stddev(), bottleneck.mean(), steps.mean(), x.values.size(), n);
     }
   }
   out["realism"] = sim::realism_label(scene.realism);
   out["mean_position_error_mm"] = all_position.mean();
-  out["mean_orientation_error_deg"] = all_orientation.values.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(all_orientation.mean());
+  out["mean_orientation_error_deg"] =
+      all_orientation.values.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(all_orientation.mean());
   if (o.json) {
     fmt::print("{}\n", out.dump());
   } else {
@@ -134,8 +136,9 @@ int eval_coarse_command(const EvalOptions& o) {
 int eval_tactile_command(const EvalOptions& o) {
   const sim::Scene scene = eval_scene(o);
   const std::vector<sim::ObjectSpec> objects = select_objects(scene.catalogue, o.objects);
-  const auto estimator = perception::make_tactile_estimator(
-      o.estimator, (std::filesystem::path(o.models) / "tactile_posenet.yml").string());
+  const auto estimator =
+      perception::make_tactile_estimator(o.estimator,
+                                         (std::filesystem::path(o.models) / "tactile_posenet.yml").string());
   const robot::TactileCalibration calib = scene_tactile_calibration(scene);
   const int n = o.n > 0 ? o.n : 1000;
   const std::vector<TactileSample> samples = make_tactile_samples(scene, objects, n, o.seed);
@@ -160,12 +163,14 @@ int eval_tactile_command(const EvalOptions& o) {
                                               {"missed", missed}}
                            .dump());
   } else {
-    fmt::print("{} estimator on {} fresh contacts (seed {}, realism {}): depth MAE {:.3f} mm, angle MAE {:.3f} deg, "
-               "{} missed\n", estimator->name(), samples.size(), o.seed, sim::realism_label(scene.realism), depth.mean(),
-               angle.mean(), missed);
+    fmt::print(
+        "{} estimator on {} fresh contacts (seed {}, realism {}): depth MAE {:.3f} mm, angle MAE {:.3f} deg, "
+        "{} missed\n",
+        estimator->name(), samples.size(), o.seed, sim::realism_label(scene.realism), depth.mean(), angle.mean(),
+        missed);
     for (const auto& [kind, st] : by_kind) {
-      fmt::print("  {:<7} {:>5} contacts: depth MAE {:.3f} mm, angle MAE {:.3f} deg\n", kind,
-                 st.first.values.size(), st.first.mean(), st.second.mean());
+      fmt::print("  {:<7} {:>5} contacts: depth MAE {:.3f} mm, angle MAE {:.3f} deg\n", kind, st.first.values.size(),
+                 st.first.mean(), st.second.mean());
     }
   }
   return kExitSuccess;
@@ -177,22 +182,24 @@ void add_eval_command(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = app.add_subcommand("eval", "Measure perception accuracy against simulator ground truth");
   cmd->require_subcommand(1);
   auto o = std::make_shared<EvalOptions>();
-  CLI::App* coarse = cmd->add_subcommand("coarse", "Closed-loop coarse localisation from random start poses above random objects");
+  CLI::App* coarse =
+      cmd->add_subcommand("coarse", "Closed-loop coarse localisation from random start poses above random objects");
   CLI::App* tactile = cmd->add_subcommand("tactile", "Contact depth and angle on fresh simulated contacts");
   auto given = std::make_shared<std::vector<std::pair<CLI::Option*, CLI::Option*>>>();  // scene, models
   for (CLI::App* sub : {coarse, tactile}) {
-    CLI::Option* scene = sub->add_option("--scene", o->scene, "Scene (camera, tactile and catalogue)")->capture_default_str();
+    CLI::Option* scene =
+        sub->add_option("--scene", o->scene, "Scene (camera, tactile and catalogue)")->capture_default_str();
     sub->add_option("--catalogue", o->catalogue, "Object catalogue replacing the scene's");
     sub->add_option("--objects", o->objects, "Comma-separated object names");
     CLI::Option* models = sub->add_option("--models", o->models, "Folder of the model files")->capture_default_str();
     given->emplace_back(scene, models);
     sub->add_option("--n", o->n, "Trials per object (coarse, default 10) or contacts (tactile, default 1000)");
-    sub->add_option("--seed", o->seed, "First seed")->capture_default_str()
-        ->check(seed_range());
+    sub->add_option("--seed", o->seed, "First seed")->capture_default_str()->check(seed_range());
     sub->add_flag("--json", o->json, "Machine-readable output");
     add_realism_option(*sub, o->realism);
   }
-  tactile->add_option("--estimator", o->estimator, "learned | geometric")->capture_default_str()
+  tactile->add_option("--estimator", o->estimator, "learned | geometric")
+      ->capture_default_str()
       ->check(CLI::IsMember({"learned", "geometric"}));
   coarse->callback([o, given, &context] {
     const auto& [scene, models] = (*given)[0];

@@ -15,14 +15,17 @@ void print_text(const bt::Factory& factory) {
     if (m.kind == bt::NodeKind::kControl) {
       children = m.max_children == static_cast<std::size_t>(-1) ? fmt::format(", {}+ children", m.min_children)
                  : m.min_children == m.max_children             ? fmt::format(", {} children", m.min_children)
-                                                                : fmt::format(", {}..{} children", m.min_children, m.max_children);
+                                                    : fmt::format(", {}..{} children", m.min_children, m.max_children);
     }
     fmt::print("{} ({}{}{})\n", id, bt::to_string(m.kind), children, m.builtin ? "" : ", project");
     if (!m.description.empty()) fmt::print("    {}\n", m.description);
     for (const auto& [name, port] : m.ports) {
-      std::string line = fmt::format("    {:<6} {:<16} {}", bt::to_string(port.direction), name, port.type.name(&enums));
-      if (port.default_value) line += fmt::format("  default \"{}\"", *port.default_value);
-      else if (port.required()) line += "  required";
+      std::string line =
+          fmt::format("    {:<6} {:<16} {}", bt::to_string(port.direction), name, port.type.name(&enums));
+      if (port.default_value)
+        line += fmt::format("  default \"{}\"", *port.default_value);
+      else if (port.required())
+        line += "  required";
       if (!port.description.empty()) line += "  " + port.description;
       fmt::print("{}\n", line);
     }

@@ -51,26 +51,25 @@ void print_check(const CheckOptions& o, const CheckFindings& f) {
   const bool alarm = f.alarm;
   const auto& alarms = f.alarms;
   const std::string& firmware = f.firmware;
-    fmt::print("MG400 at {} (dashboard {}, motion {}, feedback {})\n", o.endpoint.host, o.endpoint.dashboard_port,
-               o.endpoint.motion_port, o.endpoint.feedback_port);
-    fmt::print("  mode      {}\n", mg::robot_mode_name(mode));
-    fmt::print("  pose      x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg (GetPose)\n", pose[0], pose[1], pose[2],
-               pose[3]);
-    fmt::print("  feedback  {:.0f} packets/s, test value ok, mode {}, enabled {}, running {}, error {}\n", rate_hz,
-               p.robot_mode, p.enabled ? "yes" : "no", p.running ? "yes" : "no", p.error ? "YES" : "no");
-    fmt::print("            tool x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg\n", p.tool_actual[0], p.tool_actual[1],
-               p.tool_actual[2], p.tool_actual[3]);
-    fmt::print("            SpeedFactor {} (SpeedScaling {}), queue {}{}, User {} Tool {}, RobotType {}{}\n",
-               speed_factor > 0 ? fmt::format("{} %", speed_factor) : std::string("unknown"), p.speed_scaling,
-               p.queue_running ? "running" : "STOPPED", p.queue_paused ? " (paused)" : "", p.user, p.tool,
-               p.robot_type, p.robot_type == 1 ? " (MG400)" : "");
-    fmt::print("            expected every {} ms on port {}\n", expected_period_ms, o.endpoint.feedback_port);
-    fmt::print("  alarms    {}\n", mg::describe(alarms));
-    fmt::print("  firmware  {}\n", firmware);
-    if (alarm) fmt::print("  ALARM: clear its cause, then ClearError + Continue (`c2f run ... --clear-error`)\n");
-    if (!p.queue_running && !alarm) {
-      fmt::print("  the motion queue is stopped: `c2f run ... --clear-error` sends Continue\n");
-    }
+  fmt::print("MG400 at {} (dashboard {}, motion {}, feedback {})\n", o.endpoint.host, o.endpoint.dashboard_port,
+             o.endpoint.motion_port, o.endpoint.feedback_port);
+  fmt::print("  mode      {}\n", mg::robot_mode_name(mode));
+  fmt::print("  pose      x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg (GetPose)\n", pose[0], pose[1], pose[2], pose[3]);
+  fmt::print("  feedback  {:.0f} packets/s, test value ok, mode {}, enabled {}, running {}, error {}\n", rate_hz,
+             p.robot_mode, p.enabled ? "yes" : "no", p.running ? "yes" : "no", p.error ? "YES" : "no");
+  fmt::print("            tool x {:.2f} y {:.2f} z {:.2f} mm, r {:.2f} deg\n", p.tool_actual[0], p.tool_actual[1],
+             p.tool_actual[2], p.tool_actual[3]);
+  fmt::print("            SpeedFactor {} (SpeedScaling {}), queue {}{}, User {} Tool {}, RobotType {}{}\n",
+             speed_factor > 0 ? fmt::format("{} %", speed_factor) : std::string("unknown"), p.speed_scaling,
+             p.queue_running ? "running" : "STOPPED", p.queue_paused ? " (paused)" : "", p.user, p.tool, p.robot_type,
+             p.robot_type == 1 ? " (MG400)" : "");
+  fmt::print("            expected every {} ms on port {}\n", expected_period_ms, o.endpoint.feedback_port);
+  fmt::print("  alarms    {}\n", mg::describe(alarms));
+  fmt::print("  firmware  {}\n", firmware);
+  if (alarm) fmt::print("  ALARM: clear its cause, then ClearError + Continue (`c2f run ... --clear-error`)\n");
+  if (!p.queue_running && !alarm) {
+    fmt::print("  the motion queue is stopped: `c2f run ... --clear-error` sends Continue\n");
+  }
 }
 
 int run_check(const CheckOptions& o) {

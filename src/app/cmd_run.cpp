@@ -31,8 +31,8 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool verbose = false;
   bool json = false;
-  SimRunOptions sim;  // --backend sim (app/sim_backend.hpp)
-  Mg400RunOptions mg400;  // --backend mg400 (app/mg400_backend.hpp)
+  SimRunOptions sim;       // --backend sim (app/sim_backend.hpp)
+  Mg400RunOptions mg400;   // --backend mg400 (app/mg400_backend.hpp)
   MonitorOptions monitor;  // --realtime, --groot (app/run_monitor.hpp)
 };
 
@@ -70,9 +70,10 @@ std::string choose_backend(const RunOptions& o) {
   }
   if (backend == "none") {
     if (const auto skills = robot_skills_used(*make_node_factory(), o.tree_file); !skills.empty()) {
-      throw BadInput{fmt::format("{}: uses robot skills ({}) and no robot: add --scene SCENE.xml to run it in the "
-                                 "simulator, or --backend mg400 for the real arm",
-                                 o.tree_file, fmt::join(skills, ", "))};
+      throw BadInput{
+          fmt::format("{}: uses robot skills ({}) and no robot: add --scene SCENE.xml to run it in the "
+                      "simulator, or --backend mg400 for the real arm",
+                      o.tree_file, fmt::join(skills, ", "))};
     }
   }
   return backend;
@@ -91,9 +92,24 @@ int run_tree(const RunOptions& given) {
     }
   }
   if (o.backend == "sim") {
-    return run_sim({o.tree_file, [&] { std::vector<std::pair<std::string, std::string>> v; for (const auto& s : o.sets) v.push_back(parse_set(s)); return v; }(), o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file, o.monitor}, o.sim);
+    return run_sim({o.tree_file,
+                    [&] {
+                      std::vector<std::pair<std::string, std::string>> v;
+                      for (const auto& s : o.sets) v.push_back(parse_set(s));
+                      return v;
+                    }(),
+                    o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file, o.monitor},
+                   o.sim);
   }
-  if (o.backend == "mg400") return run_mg400({o.tree_file, [&] { std::vector<std::pair<std::string, std::string>> v; for (const auto& s : o.sets) v.push_back(parse_set(s)); return v; }(), o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file, o.monitor}, o.mg400, o.sim);
+  if (o.backend == "mg400")
+    return run_mg400({o.tree_file,
+                      [&] {
+                        std::vector<std::pair<std::string, std::string>> v;
+                        for (const auto& s : o.sets) v.push_back(parse_set(s));
+                        return v;
+                      }(),
+                      o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file, o.monitor},
+                     o.mg400, o.sim);
   if (o.backend != "none") {
     throw BadInput{unknown_backend_message(o.backend)};
   }
@@ -142,7 +158,8 @@ int run_tree(const RunOptions& given) {
     out["ticks"] = result.ticks;
     nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
     for (const bt::Transition& t : recorder->transitions()) {
-      transitions.push_back({t.time_s, t.path, std::string(bt::to_string(t.previous)), std::string(bt::to_string(t.current))});
+      transitions.push_back(
+          {t.time_s, t.path, std::string(bt::to_string(t.previous)), std::string(bt::to_string(t.current))});
     }
     out["transitions"] = std::move(transitions);
     fmt::print("{}\n", out.dump());
@@ -161,9 +178,10 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Tick a behaviour tree until it stops RUNNING");
   cmd->add_option("tree", o->tree_file, "Behaviour-tree XML file")->required();
-  cmd->add_option("--backend", o->backend,
-                  "none (built-in and Scripted nodes only), sim (the simulated cell: --scene) or mg400 (the arm: --ip); "
-                  "default: sim with --scene, else none");
+  cmd->add_option(
+      "--backend", o->backend,
+      "none (built-in and Scripted nodes only), sim (the simulated cell: --scene) or mg400 (the arm: --ip); "
+      "default: sim with --scene, else none");
   cmd->add_option("--max-ticks", o->max_ticks, "Stop (and halt the tree) after N ticks")->capture_default_str();
   cmd->add_option("--tick-ms", o->tick_ms, "Clock advance per tick, in ms (50 Hz default)")->capture_default_str();
   cmd->add_option("--set", o->sets, "KEY=VALUE: write a root blackboard entry before the first tick");

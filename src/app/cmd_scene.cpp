@@ -73,12 +73,12 @@ std::optional<sim::StraightPush> parse_push(const SceneOptions& o) {
   if (o.push.empty()) return std::nullopt;
   const auto v = sim::parse_tuple(o.push);
   if (!v || v->size() != 4 || (*v)[3] <= 0) {
-    throw SceneBadInput{fmt::format(
-        "--push: expected \"x_mm;y_mm;heading_deg;distance_mm\" with distance > 0, got '{}'", o.push)};
+    throw SceneBadInput{
+        fmt::format("--push: expected \"x_mm;y_mm;heading_deg;distance_mm\" with distance > 0, got '{}'", o.push)};
   }
   if (!(o.speed_mm_s > 0)) throw SceneBadInput{"--speed: must be > 0 mm/s"};
-  return sim::StraightPush{mm_to_m((*v)[0]), mm_to_m((*v)[1]), deg_to_rad((*v)[2]), mm_to_m((*v)[3]),
-                           mm_to_m(o.speed_mm_s), 1.0};
+  return sim::StraightPush{mm_to_m((*v)[0]), mm_to_m((*v)[1]),      deg_to_rad((*v)[2]),
+                           mm_to_m((*v)[3]), mm_to_m(o.speed_mm_s), 1.0};
 }
 
 /// --look "x_mm;y_mm;z_mm;r_deg"; nullopt without it.
@@ -111,9 +111,9 @@ std::vector<sim::Overlay> run_push(sim::SimRobot& robot, const sim::Scene& scene
   const double step = 0.005;  // trajectory sample spacing along the push (m)
   const geometry::Pose4 start = sim::flange_for_dome(scene, push.x_m, push.y_m, push.heading_rad);
   if (auto r = robot.reset_end_effector(start); !r) throw SceneBadInput{"--push start refused: " + r.reason};
-  const geometry::Pose4 end = sim::flange_for_dome(scene, push.x_m + push.distance_m * std::cos(push.heading_rad),
-                                                   push.y_m + push.distance_m * std::sin(push.heading_rad),
-                                                   push.heading_rad);
+  const geometry::Pose4 end =
+      sim::flange_for_dome(scene, push.x_m + push.distance_m * std::cos(push.heading_rad),
+                           push.y_m + push.distance_m * std::sin(push.heading_rad), push.heading_rad);
   if (auto r = robot.move_linear(end, push.speed_m_s); !r) throw SceneBadInput{"--push refused: " + r.reason};
   double next_sample = 0;
   while (robot.is_moving() && robot.fault().empty()) {
@@ -131,8 +131,8 @@ std::vector<sim::Overlay> run_push(sim::SimRobot& robot, const sim::Scene& scene
 }
 
 /// The objects' poses, as JSON (--json) or one line each.
-void print_scene_report(const sim::SimRobot& robot, const sim::Scene& scene, const SceneOptions& o,
-                        std::uint64_t seed, const std::string& realism, bool pushed, double wall_s) {
+void print_scene_report(const sim::SimRobot& robot, const sim::Scene& scene, const SceneOptions& o, std::uint64_t seed,
+                        const std::string& realism, bool pushed, double wall_s) {
   if (o.json) {
     nlohmann::json j;
     j["objects"] = nlohmann::json::array();
@@ -225,12 +225,12 @@ void add_scene_command(CLI::App& app, CommandContext& context) {
       ->check(seed_range());
   cmd->add_option("--object", o->object, "Replace the first object's type (a catalogue name)");
   cmd->add_option("--initial", o->initial, "Put the first object at a named <InitialPose>");
-  cmd->add_option("--overview", o->overview, "Write the top view (PNG), after the push if any")
-      ->check(picture_path());
+  cmd->add_option("--overview", o->overview, "Write the top view (PNG), after the push if any")->check(picture_path());
   cmd->add_option("--camera", o->camera, "Write the eye-in-hand camera image (PNG)");
   cmd->add_option("--look", o->look, "Camera flange pose \"x;y;z;r\" (mm, deg); default above the first object");
   cmd->add_option("--tactile", o->tactile, "Write the tactile image (PNG, shown 256x256), pressed on the first object");
-  cmd->add_option("--push", o->push, "Straight push \"x;y;heading_deg;distance_mm\": dome centre start (mm, table frame)");
+  cmd->add_option("--push", o->push,
+                  "Straight push \"x;y;heading_deg;distance_mm\": dome centre start (mm, table frame)");
   cmd->add_option("--speed", o->speed_mm_s, "Push speed in mm/s (default 20)");
   cmd->add_flag("--json", o->json, "Print final object poses and timings as JSON");
   cmd->add_option("--realism", o->realism, "Simulator error model: ideal | realistic (default: the scene's <Realism>)")

@@ -1,8 +1,8 @@
 // `c2f train coarse|tactile`: trains the perception models from `c2f collect` data, seeded and
 // reproducible, printing training and validation error (issue 4).
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <memory>
 #include <numeric>
 #include <random>
@@ -46,8 +46,7 @@ cv::Mat rows_of(const cv::Mat& m, const std::vector<int>& idx) {
 }
 
 /// Mean absolute errors of coarse predictions: dx, dy, dz (mm), dθ (deg, modulo 90°).
-std::array<double, 4> coarse_errors(const perception::MlpRegressor& model, const cv::Mat& x,
-                                    const cv::Mat& y) {
+std::array<double, 4> coarse_errors(const perception::MlpRegressor& model, const cv::Mat& x, const cv::Mat& y) {
   const cv::Mat p = model.predict(x);
   std::array<double, 4> e{0, 0, 0, 0};
   for (int i = 0; i < x.rows; ++i) {
@@ -56,14 +55,15 @@ std::array<double, 4> coarse_errors(const perception::MlpRegressor& model, const
     e[0] += std::abs(a.dx_m - b.dx_m) * 1e3;
     e[1] += std::abs(a.dy_m - b.dy_m) * 1e3;
     e[2] += std::abs(a.dz_m - b.dz_m) * 1e3;
-    e[3] += std::abs(geometry::rad_to_deg(*geometry::symmetric_angle_error(a.dtheta_rad, b.dtheta_rad, geometry::kPi / 2)));
+    e[3] +=
+        std::abs(geometry::rad_to_deg(*geometry::symmetric_angle_error(a.dtheta_rad, b.dtheta_rad, geometry::kPi / 2)));
   }
   for (double& v : e) v /= std::max(1, x.rows);
   return e;
 }
 
-perception::MlpRegressor train_coarse_model(const std::string& name, const cv::Mat& x,
-                                            const cv::Mat& y, const TrainOptions& o) {
+perception::MlpRegressor train_coarse_model(const std::string& name, const cv::Mat& x, const cv::Mat& y,
+                                            const TrainOptions& o) {
   std::vector<int> train, val;
   split(x.rows, o.validation_fraction, o.seed, train, val);
   const cv::Mat xt = rows_of(x, train), yt = rows_of(y, train);
@@ -73,8 +73,10 @@ perception::MlpRegressor train_coarse_model(const std::string& name, const cv::M
   perception::MlpRegressor model = perception::MlpRegressor::train(
       xt, yt, {.hidden_layers = {64, 32}, .max_iterations = o.iterations > 0 ? o.iterations : 300, .seed = o.seed});
   const auto et = coarse_errors(model, xt, yt), ev = coarse_errors(model, xv, yv);
-  fmt::print("  training   MAE: dx {:.2f} mm, dy {:.2f} mm, dz {:.2f} mm, dtheta {:.2f} deg\n", et[0], et[1], et[2], et[3]);
-  fmt::print("  validation MAE: dx {:.2f} mm, dy {:.2f} mm, dz {:.2f} mm, dtheta {:.2f} deg\n", ev[0], ev[1], ev[2], ev[3]);
+  fmt::print("  training   MAE: dx {:.2f} mm, dy {:.2f} mm, dz {:.2f} mm, dtheta {:.2f} deg\n", et[0], et[1], et[2],
+             et[3]);
+  fmt::print("  validation MAE: dx {:.2f} mm, dy {:.2f} mm, dz {:.2f} mm, dtheta {:.2f} deg\n", ev[0], ev[1], ev[2],
+             ev[3]);
   return model;
 }
 
@@ -97,7 +99,8 @@ int train_coarse_command(const TrainOptions& o, double fx_px) {
   const cv::Mat gx = read_matrix(fs, path, "g_features", perception::kCoarseFeatureCount);
   const cv::Mat gy = read_matrix(fs, path, "g_labels", perception::kCoarseOutputCount);
   const cv::Mat calibration = read_matrix(fs, path, "g_calibration", 5);
-  if (dx.rows != dy.rows || gx.rows != gy.rows) throw UsageError(fmt::format("{}: features and labels differ in length", path));
+  if (dx.rows != dy.rows || gx.rows != gy.rows)
+    throw UsageError(fmt::format("{}: features and labels differ in length", path));
   std::filesystem::create_directories(o.out_dir);
   perception::MlpRegressor f = train_coarse_model("f (region D)", dx, dy, o);
   perception::MlpRegressor g = train_coarse_model("g (plane G)", gx, gy, o);
@@ -123,8 +126,8 @@ int train_tactile_command(const TrainOptions& o) {
   const cv::Mat xt = rows_of(x, train), yt = rows_of(y, train), xv = rows_of(x, val), yv = rows_of(y, val);
   const int iterations = o.iterations > 0 ? o.iterations : 1000;
   fmt::print("tactile PoseNet: {} training / {} validation contacts, {} iterations\n", xt.rows, xv.rows, iterations);
-  const perception::MlpRegressor model = perception::MlpRegressor::train(
-      xt, yt, {.hidden_layers = {32}, .max_iterations = iterations, .seed = o.seed});
+  const perception::MlpRegressor model =
+      perception::MlpRegressor::train(xt, yt, {.hidden_layers = {32}, .max_iterations = iterations, .seed = o.seed});
   for (const auto& [name, xs, ys] : {std::tuple{"training  ", xt, yt}, std::tuple{"validation", xv, yv}}) {
     const cv::Mat p = model.predict(xs);
     const double depth = cv::norm(p.col(0) - ys.col(0), cv::NORM_L1) / xs.rows;
@@ -150,19 +153,28 @@ void add_train_command(CLI::App& app, CommandContext& context) {
   auto scene = std::make_shared<std::string>("sim/scenes/push_single.xml");
   for (const char* which : {"coarse", "tactile"}) {
     const bool coarse = std::string(which) == "coarse";
-    CLI::App* sub = cmd->add_subcommand(which, coarse ? "Models f (region D) and g (plane G) -> models/coarse_f.yml, models/coarse_g.yml"
-                                                      : "Tactile contact pose -> models/tactile_posenet.yml");
-    sub->add_option("--data", o->data, coarse ? "Dataset (default models/datasets/coarse.yml.gz)" : "Dataset (default models/datasets/tactile.yml.gz)");
+    CLI::App* sub =
+        cmd->add_subcommand(which,
+                            coarse ? "Models f (region D) and g (plane G) -> models/coarse_f.yml, models/coarse_g.yml"
+                                   : "Tactile contact pose -> models/tactile_posenet.yml");
+    sub->add_option("--data", o->data,
+                    coarse ? "Dataset (default models/datasets/coarse.yml.gz)"
+                           : "Dataset (default models/datasets/tactile.yml.gz)");
     sub->add_option("--out-dir", o->out_dir, "Where to write the model files")->capture_default_str();
-    sub->add_option("--seed", o->seed, "Seed of the split and the weight initialisation")->capture_default_str()
+    sub->add_option("--seed", o->seed, "Seed of the split and the weight initialisation")
+        ->capture_default_str()
         ->check(seed_range());
-    sub->add_option("--iterations", o->iterations, coarse ? "Training iterations (RPROP, default 300)" : "Training iterations (RPROP, default 1000)")->check(CLI::Range(1, 100000));
+    sub->add_option("--iterations", o->iterations,
+                    coarse ? "Training iterations (RPROP, default 300)" : "Training iterations (RPROP, default 1000)")
+        ->check(CLI::Range(1, 100000));
     if (coarse) {
-      sub->add_option("--scene", *scene, "Scene giving the camera intrinsics (pixel-growth calibration)")->capture_default_str();
+      sub->add_option("--scene", *scene, "Scene giving the camera intrinsics (pixel-growth calibration)")
+          ->capture_default_str();
       sub->callback([o, scene, &context] {
         run_reporting_errors(context, [&] {
           const sim::Scene s = sim::load_scene(*scene);
-          const double fx = geometry::PinholeIntrinsics::from_fov(s.camera.width_px, s.camera.height_px, s.camera.fov_rad).fx_px;
+          const double fx =
+              geometry::PinholeIntrinsics::from_fov(s.camera.width_px, s.camera.height_px, s.camera.fov_rad).fx_px;
           return train_coarse_command(*o, fx);
         });
       });

@@ -30,9 +30,10 @@ std::vector<std::string> validate_other_document(const std::string& path, const 
     }
     return {};
   }
-  return {fmt::format("{}:{}: unknown document <{}>: expected a behaviour tree (<root BTCPP_format=\"4\">), "
-                      "a scene (<Scene>) or an object catalogue (<Objects>)",
-                      path, root.GetLineNum(), root.Name())};
+  return {
+      fmt::format("{}:{}: unknown document <{}>: expected a behaviour tree (<root BTCPP_format=\"4\">), "
+                  "a scene (<Scene>) or an object catalogue (<Objects>)",
+                  path, root.GetLineNum(), root.Name())};
 }
 
 /// The error messages of one file; empty when it loads.
@@ -78,14 +79,17 @@ int validate_task_files(const std::vector<std::string>& files, const std::string
   }
   const std::vector<std::string> problems = task_problem_lines(files.front(), scene ? &*scene : nullptr, sets);
   for (const std::string& p : problems) fmt::print(stderr, "{}\n", p);
-  if (problems.empty() && !quiet) fmt::print("{}{}: OK\n", files.front(), scene_file.empty() ? "" : " with " + scene_file);
+  if (problems.empty() && !quiet)
+    fmt::print("{}{}: OK\n", files.front(), scene_file.empty() ? "" : " with " + scene_file);
   return problems.empty() ? kExitSuccess : kExitBadInput;
 }
 
 }  // namespace
 
 void add_validate_command(CLI::App& app, CommandContext& context) {
-  CLI::App* cmd = app.add_subcommand("validate", "Check tree, scene and catalogue files: exit 0 when all load, else 2 with file:line messages");
+  CLI::App* cmd =
+      app.add_subcommand("validate",
+                         "Check tree, scene and catalogue files: exit 0 when all load, else 2 with file:line messages");
   auto files = std::make_shared<std::vector<std::string>>();
   auto quiet = std::make_shared<bool>(false);
   cmd->add_option("files", *files, "Behaviour-tree, scene or catalogue XML files")->required();

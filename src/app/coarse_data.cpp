@@ -2,8 +2,8 @@
 
 #include "app/progress.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -61,8 +61,7 @@ geometry::SymmetryPeriod scoring_period_rad(const sim::ObjectSpec& spec) {
   return std::min(*sym, kPi);  // a rectangle's long side is defined modulo 180°
 }
 
-perception::BottleneckTransform bottleneck_transform(const sim::ObjectSpec& spec,
-                                                     const geometry::Pose2& pose,
+perception::BottleneckTransform bottleneck_transform(const sim::ObjectSpec& spec, const geometry::Pose2& pose,
                                                      const geometry::Pose4& ee,
                                                      const perception::CoarseRegion& region) {
   const TrueRectangle rect = true_rectangle(spec, pose);
@@ -79,8 +78,7 @@ perception::BottleneckTransform bottleneck_transform(const sim::ObjectSpec& spec
 
 namespace {
 
-sim::CellSnapshot cell_with(const sim::Scene& scene, const sim::ObjectSpec& spec,
-                            const geometry::Pose2& pose) {
+sim::CellSnapshot cell_with(const sim::Scene& scene, const sim::ObjectSpec& spec, const geometry::Pose2& pose) {
   sim::CellSnapshot cell;
   cell.table = scene.table;
   cell.objects.push_back(sim::resting_object(spec, pose));
@@ -104,8 +102,8 @@ class RandomisedCamera {
   explicit RandomisedCamera(std::uint64_t seed) {
     for (int i = 0; i < 4; ++i) renderers_.emplace_back(sim::CameraRenderOptions{1.0 + i, 0.15}, seed + i);
   }
-  cv::Mat render(const sim::CellSnapshot& cell, const geometry::PinholeIntrinsics& K,
-                 const Eigen::Isometry3d& X_TC, std::mt19937_64& rng) {
+  cv::Mat render(const sim::CellSnapshot& cell, const geometry::PinholeIntrinsics& K, const Eigen::Isometry3d& X_TC,
+                 std::mt19937_64& rng) {
     std::uniform_int_distribution<std::size_t> pick(0, renderers_.size() - 1);
     return renderers_[pick(rng)].render(cell, K, X_TC);
   }
@@ -115,8 +113,7 @@ class RandomisedCamera {
 };
 
 ViewResult render_view(RandomisedCamera& renderer, const sim::CellSnapshot& cell_in,
-                       const robot::CameraCalibration& camera, const geometry::Pose4& ee,
-                       std::mt19937_64& rng) {
+                       const robot::CameraCalibration& camera, const geometry::Pose4& ee, std::mt19937_64& rng) {
   sim::CellSnapshot cell = cell_in;
   cell.flange = ee;
   const Eigen::Isometry3d X_TC = perception::camera_pose(camera, ee);
@@ -131,8 +128,8 @@ ViewResult render_view(RandomisedCamera& renderer, const sim::CellSnapshot& cell
 
 robot::CameraCalibration scene_camera(const sim::Scene& scene) {
   robot::CameraCalibration c;
-  c.intrinsics = geometry::PinholeIntrinsics::from_fov(scene.camera.width_px, scene.camera.height_px,
-                                                       scene.camera.fov_rad);
+  c.intrinsics =
+      geometry::PinholeIntrinsics::from_fov(scene.camera.width_px, scene.camera.height_px, scene.camera.fov_rad);
   c.X_FlangeCamera = geometry::downward_camera_mount(scene.camera.p_FlangeCamera_m);
   return c;
 }
@@ -163,8 +160,7 @@ CoarseDataset collect_coarse(const sim::Scene& scene, const std::vector<sim::Obj
       const TrueRectangle rect = true_rectangle(spec, pose);
       std::uniform_real_distribution<double> z(g_height, std::max(g_height + 0.02, region.d_max_height_m));
       const geometry::Pose4 start{pose.x_m + region.d_half_width_m * unit(rng),
-                                  pose.y_m + region.d_half_width_m * unit(rng), z(rng),
-                                  rect.pose.theta_rad + yaw(rng)};
+                                  pose.y_m + region.d_half_width_m * unit(rng), z(rng), rect.pose.theta_rad + yaw(rng)};
       const geometry::Pose4 end{pose.x_m, pose.y_m, g_height, rect.pose.theta_rad};
       for (double fraction : {0.0, 0.2, 0.4, 0.6, 0.8}) {
         const geometry::Pose4 ee{start.x_m + fraction * (end.x_m - start.x_m),
@@ -198,8 +194,7 @@ CoarseDataset collect_coarse(const sim::Scene& scene, const std::vector<sim::Obj
       data.g_labels.push_back(perception::coarse_label(bottleneck_transform(spec, pose, ee, region)));
       if (spec.shape != sim::ShapeKind::kSphere && v.blob && !v.blob->touches_border) {
         const cv::Size2f side = v.blob->rect.size;
-        const double distance =
-            perception::camera_pose(camera, ee).translation().z() - outline_height_m(spec);
+        const double distance = perception::camera_pose(camera, ee).translation().z() - outline_height_m(spec);
         const float row[5] = {std::max(side.width, side.height), std::min(side.width, side.height),
                               static_cast<float>(rect.length_m), static_cast<float>(rect.width_m),
                               static_cast<float>(distance)};
@@ -210,9 +205,9 @@ CoarseDataset collect_coarse(const sim::Scene& scene, const std::vector<sim::Obj
   return data;
 }
 
-CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spec,
-                             const perception::CoarseModel& f, const perception::CoarseModel& g,
-                             const perception::CoarseReachParams& params, std::uint64_t seed) {
+CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spec, const perception::CoarseModel& f,
+                             const perception::CoarseModel& g, const perception::CoarseReachParams& params,
+                             std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   // Evaluation keeps the object 70 mm inside the arm's reach limits (radius 170-440 mm), so the
   // region D around it, and f's first steps, stay in the workspace.
@@ -260,10 +255,9 @@ CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spe
   trial.ok = true;
   trial.x_err_mm = geometry::m_to_mm(std::abs(r.object.pose.x_m - truth.x_m));
   trial.y_err_mm = geometry::m_to_mm(std::abs(r.object.pose.y_m - truth.y_m));
-  trial.size_err_mm = geometry::m_to_mm(std::abs(r.object.length_m - rect.length_m) +
-                                        std::abs(r.object.width_m - rect.width_m)) / 2;
-  if (const auto e = geometry::symmetric_angle_error(r.object.pose.theta_rad,
-                                                     true_face_direction_rad(spec, truth),
+  trial.size_err_mm =
+      geometry::m_to_mm(std::abs(r.object.length_m - rect.length_m) + std::abs(r.object.width_m - rect.width_m)) / 2;
+  if (const auto e = geometry::symmetric_angle_error(r.object.pose.theta_rad, true_face_direction_rad(spec, truth),
                                                      scoring_period_rad(spec))) {
     trial.theta_err_deg = std::abs(geometry::rad_to_deg(*e));
   }

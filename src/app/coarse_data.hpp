@@ -40,10 +40,8 @@ std::optional<double> rectangle_period_rad(const sim::ObjectSpec& spec);
 geometry::SymmetryPeriod scoring_period_rad(const sim::ObjectSpec& spec);
 
 /// The transform from the end effector at `ee` to the bottleneck of `spec` at `pose`.
-perception::BottleneckTransform bottleneck_transform(const sim::ObjectSpec& spec,
-                                                     const geometry::Pose2& pose,
-                                                     const geometry::Pose4& ee,
-                                                     const perception::CoarseRegion& region);
+perception::BottleneckTransform bottleneck_transform(const sim::ObjectSpec& spec, const geometry::Pose2& pose,
+                                                     const geometry::Pose4& ee, const perception::CoarseRegion& region);
 
 struct CoarseDataset {
   cv::Mat d_features, d_labels;  ///< region D (model f)
@@ -55,7 +53,7 @@ struct CoarseDataset {
 };
 
 struct CoarseCollectOptions {
-  int lines_per_object = 300;   ///< straight lines through D, 5 views each
+  int lines_per_object = 300;  ///< straight lines through D, 5 views each
   int g_views_per_object = 800;
   std::uint64_t seed = 1;
   perception::CoarseRegion region;
@@ -79,8 +77,8 @@ struct CoarseTrial {
 /// Places `spec` at a random pose (x 250-350 mm, |y| <= 80 mm, any yaw), starts the arm at a
 /// random pose in region D above it (±50 mm, 220-300 mm high, any r), and
 /// runs CoarseReachPlanner on the simulated robot (moves in simulation time).
-CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spec,
-                             const perception::CoarseModel& f, const perception::CoarseModel& g,
-                             const perception::CoarseReachParams& params, std::uint64_t seed);
+CoarseTrial run_coarse_trial(const sim::Scene& scene, const sim::ObjectSpec& spec, const perception::CoarseModel& f,
+                             const perception::CoarseModel& g, const perception::CoarseReachParams& params,
+                             std::uint64_t seed);
 
 }  // namespace c2f::app

@@ -34,7 +34,6 @@ using geometry::rad_to_deg;
 namespace mg = robot::mg400;
 namespace cam = robot::camera;
 
-
 /// Skill events and pushing samples to the database. On the real cell there is no ground
 /// truth per sample: the sample's object pose is the skills' own estimate.
 class Mg400Recorder final : public nodes::SkillEventSink {
@@ -115,8 +114,8 @@ std::pair<double, double> parse_wrist_range(const std::string& text) {
   char comma = 0;
   std::istringstream in(text);
   if (!(in >> lo >> comma >> hi) || comma != ',' || !(in >> std::ws).eof() || !(lo < hi) || hi - lo > 720) {
-    throw SimBadInput{fmt::format("--wrist-range '{}': expected MIN,MAX in degrees with MIN < MAX (at most 720 apart)",
-                                  text)};
+    throw SimBadInput{
+        fmt::format("--wrist-range '{}': expected MIN,MAX in degrees with MIN < MAX (at most 720 apart)", text)};
   }
   return {lo, hi};
 }
@@ -128,8 +127,9 @@ void check_mg400_options(const Mg400RunOptions& o) {
   }
   if (!o.camera.empty() && o.calibration.empty()) throw SimBadInput{"--camera needs --calibration FILE"};
   if (std::isnan(o.table_z_mm)) {
-    throw SimBadInput{"--backend mg400 needs --table-z-mm Z: the table surface's height in the robot base frame "
-                      "(measure it; the z limits are above the table, README 'Calibration')"};
+    throw SimBadInput{
+        "--backend mg400 needs --table-z-mm Z: the table surface's height in the robot base frame "
+        "(measure it; the z limits are above the table, README 'Calibration')"};
   }
 }
 
@@ -253,8 +253,8 @@ db::TrialResult mg400_result(const Mg400Outcome& outcome, const std::optional<ge
       r.error_x_mm = m_to_mm(final_pose->x_m - target->x_m);
       r.error_y_mm = m_to_mm(final_pose->y_m - target->y_m);
       if (symmetry_deg > 0) {
-        if (auto e = geometry::symmetric_angle_error(final_pose->theta_rad, target->theta_rad,
-                                                     deg_to_rad(symmetry_deg))) {
+        if (auto e =
+                geometry::symmetric_angle_error(final_pose->theta_rad, target->theta_rad, deg_to_rad(symmetry_deg))) {
           r.error_theta_deg = rad_to_deg(*e);
         }
       }

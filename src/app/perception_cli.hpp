@@ -39,16 +39,14 @@ inline void run_reporting_errors(CommandContext& context, const std::function<in
 }
 
 /// The scene, with its catalogue replaced by `catalogue_path` when that is not empty.
-inline sim::Scene load_scene_for_perception(const std::string& scene_path,
-                                            const std::string& catalogue_path) {
+inline sim::Scene load_scene_for_perception(const std::string& scene_path, const std::string& catalogue_path) {
   sim::Scene scene = sim::load_scene(scene_path);
   if (!catalogue_path.empty()) scene.catalogue = sim::load_catalogue(catalogue_path);
   return scene;
 }
 
 /// The named objects ("a,b,c"), or every catalogue object when `names` is empty.
-inline std::vector<sim::ObjectSpec> select_objects(const sim::Catalogue& catalogue,
-                                                   const std::string& names) {
+inline std::vector<sim::ObjectSpec> select_objects(const sim::Catalogue& catalogue, const std::string& names) {
   std::vector<sim::ObjectSpec> out;
   if (names.empty()) return catalogue.objects;
   std::stringstream list(names);
@@ -57,8 +55,8 @@ inline std::vector<sim::ObjectSpec> select_objects(const sim::Catalogue& catalog
     if (name.empty()) continue;
     const sim::ObjectSpec* spec = catalogue.find(name);
     if (!spec) {
-      throw UsageError(fmt::format("--objects: unknown object '{}' (catalogue {}: {})", name,
-                                   catalogue.path, catalogue.names()));
+      throw UsageError(
+          fmt::format("--objects: unknown object '{}' (catalogue {}: {})", name, catalogue.path, catalogue.names()));
     }
     out.push_back(*spec);
   }
@@ -89,8 +87,7 @@ inline cv::FileStorage open_dataset(const std::string& path, const std::string& 
 }
 
 /// Reads matrix `name` from a dataset, checking its type and columns; throws UsageError.
-inline cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path,
-                           const std::string& name, int cols) {
+inline cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const std::string& name, int cols) {
   cv::Mat m;
   try {
     fs[name] >> m;
@@ -98,8 +95,7 @@ inline cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path,
     throw UsageError(fmt::format("{}: field '{}' is corrupt ({})", path, name, e.err));
   }
   if (m.empty() || m.type() != CV_32F || m.cols != cols) {
-    throw UsageError(fmt::format("{}: field '{}' is missing or not a {}-column float matrix", path,
-                                 name, cols));
+    throw UsageError(fmt::format("{}: field '{}' is missing or not a {}-column float matrix", path, name, cols));
   }
   return m;
 }

@@ -53,7 +53,9 @@ double overlap_m2(const std::vector<cv::Point2f>& a, const std::vector<cv::Point
 std::string mm(double v_m) { return fmt::format("{:.0f}", m_to_mm(v_m) + 0.0); }
 std::string point_mm(const Eigen::Vector2d& p) { return fmt::format("({}, {}) mm", mm(p.x()), mm(p.y())); }
 
-const sim::ObjectSpec& spec_of(const sim::Scene& scene, const sim::SceneObject& o) { return *scene.catalogue.find(o.type); }
+const sim::ObjectSpec& spec_of(const sim::Scene& scene, const sim::SceneObject& o) {
+  return *scene.catalogue.find(o.type);
+}
 
 /// The horizontal reach problem of the flange at `p`, or empty.
 std::string reach_problem(const Eigen::Vector2d& p, const sim::Workspace& arm) {
@@ -93,7 +95,8 @@ control::Footprint footprint_of(const sim::ObjectSpec& spec, double* theta_offse
   if (!spec.is_prism()) return {2 * spec.radius_m, 2 * spec.radius_m, 0};
   double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9;
   for (const Eigen::Vector2d& v : spec.footprint_m) {
-    x_lo = std::min(x_lo, v.x()), x_hi = std::max(x_hi, v.x()), y_lo = std::min(y_lo, v.y()), y_hi = std::max(y_hi, v.y());
+    x_lo = std::min(x_lo, v.x()), x_hi = std::max(x_hi, v.x()), y_lo = std::min(y_lo, v.y()),
+    y_hi = std::max(y_hi, v.y());
   }
   const double ex = x_hi - x_lo, ey = y_hi - y_lo;
   const int faces = spec.shape == sim::ShapeKind::kBox ? 4 : static_cast<int>(spec.footprint_m.size());
@@ -129,12 +132,14 @@ std::vector<PlacementProblem> check_objects(const sim::Scene& scene, const sim::
     const std::string table = fmt::format("the table is x {}..{} mm, y {}..{} mm", mm(t.x_min_m), mm(t.x_max_m),
                                           mm(t.y_min_m), mm(t.y_max_m));
     if (y_lo < t.y_min_m || y_hi > t.y_max_m) {
-      problems.push_back({i, "y_mm", fmt::format("lies off the table: it reaches y {}..{} mm and {}", mm(y_lo), mm(y_hi), table),
+      problems.push_back({i, "y_mm",
+                          fmt::format("lies off the table: it reaches y {}..{} mm and {}", mm(y_lo), mm(y_hi), table),
                           fmt::format("put its centre within y {}..{} mm", mm(t.y_min_m + (o.y_m.lo - y_lo)),
                                       mm(t.y_max_m - (y_hi - o.y_m.hi)))});
     }
     if (x_lo < t.x_min_m || x_hi > t.x_max_m) {
-      problems.push_back({i, "x_mm", fmt::format("lies off the table: it reaches x {}..{} mm and {}", mm(x_lo), mm(x_hi), table),
+      problems.push_back({i, "x_mm",
+                          fmt::format("lies off the table: it reaches x {}..{} mm and {}", mm(x_lo), mm(x_hi), table),
                           fmt::format("put its centre within x {}..{} mm", mm(t.x_min_m + (o.x_m.lo - x_lo)),
                                       mm(t.x_max_m - (x_hi - o.x_m.hi)))});
     }
@@ -144,8 +149,9 @@ std::vector<PlacementProblem> check_objects(const sim::Scene& scene, const sim::
         const std::string why = reach_problem({x, y}, arm);
         if (why.empty() || out_of_reach) continue;
         out_of_reach = true;  // one message per object
-        problems.push_back({i, "x_mm", fmt::format("may have its centre at {}: {}, where the camera cannot look from above it",
-                                                   point_mm({x, y}), why),
+        problems.push_back({i, "x_mm",
+                            fmt::format("may have its centre at {}: {}, where the camera cannot look from above it",
+                                        point_mm({x, y}), why),
                             fmt::format("move it {} mm {} the base", mm(std::abs(reach_shortfall_m({x, y}, arm))),
                                         reach_shortfall_m({x, y}, arm) > 0 ? "away from" : "toward")});
       }
@@ -173,8 +179,9 @@ std::vector<PlacementProblem> check_target(const sim::Scene& scene, const geomet
   const Eigen::Vector2d p = target.position();
   const sim::TableSpec& t = scene.table;
   if (p.x() < t.x_min_m || p.x() > t.x_max_m || p.y() < t.y_min_m || p.y() > t.y_max_m) {
-    problems.push_back({object, "", fmt::format("target {} is off the table (x {}..{} mm, y {}..{} mm)", point_mm(p),
-                                                mm(t.x_min_m), mm(t.x_max_m), mm(t.y_min_m), mm(t.y_max_m)),
+    problems.push_back({object, "",
+                        fmt::format("target {} is off the table (x {}..{} mm, y {}..{} mm)", point_mm(p), mm(t.x_min_m),
+                                    mm(t.x_max_m), mm(t.y_min_m), mm(t.y_max_m)),
                         "choose a target on the table"});
     return problems;
   }

@@ -26,8 +26,8 @@ std::optional<std::uint16_t> groot_port(const MonitorOptions& o) {
   unsigned port = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), port);
   if (ec != std::errc() || end != text.data() + text.size() || port < 1 || port > 65534) {
-    throw SimBadInput{fmt::format("--groot '{}': expected a port number 1..65534 (the publisher takes the next one)",
-                                  text)};
+    throw SimBadInput{
+        fmt::format("--groot '{}': expected a port number 1..65534 (the publisher takes the next one)", text)};
   }
   return static_cast<std::uint16_t>(port);
 }

@@ -22,7 +22,7 @@ namespace c2f::app {
 
 struct MonitorOptions {
   bool realtime = false;
-  std::vector<std::string> groot;  ///< --groot [PORT]: empty or the port's text
+  std::vector<std::string> groot;             ///< --groot [PORT]: empty or the port's text
   const CLI::Option* groot_option = nullptr;  ///< set by add_monitor_options: was --groot given?
   std::string groot_bind = "127.0.0.1";
 };

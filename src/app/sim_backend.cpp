@@ -23,11 +23,11 @@
 #include "app/trial_metrics.hpp"
 #include "app/trial_reason.hpp"
 #include "app/trial_session.hpp"
-#include "viz/plot_trial.hpp"
 #include "geometry/units.hpp"
 #include "sim/input_error.hpp"
 #include "sim/overview_renderer.hpp"
 #include "sim/sim_robot.hpp"
+#include "viz/plot_trial.hpp"
 
 #ifndef C2F_DATA_DIR_BUILD
 #define C2F_DATA_DIR_BUILD "."
@@ -161,7 +161,8 @@ CLI::Validator video_path() {
 
 void add_sim_options(CLI::App& cmd, SimRunOptions& o) {
   cmd.add_option("--scene", o.scene_file, "Scene XML (sim backend)");
-  cmd.add_option("--seed", o.seed, "Seed of the scene's randomisation and sensor noise (sim)")->capture_default_str()
+  cmd.add_option("--seed", o.seed, "Seed of the scene's randomisation and sensor noise (sim)")
+      ->capture_default_str()
       ->check(seed_range());
   cmd.add_option("--plot", o.plot_file, "Write the overview with the trajectories to this PNG (sim)")
       ->check(picture_path());
@@ -223,14 +224,17 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
   }
   std::int64_t tick = 0;
   const int frame_every = std::max(1, static_cast<int>(std::lround(0.04 / req.tick_period_s)));
-  const SessionResult run = session.run(run_executor_options(req), [&](double period_s) {
-    robot.advance(period_s);
-    if (video && tick % frame_every == 0) {
-      video->write(render_picture(robot, recorder.trail(), targets,
-                                  frame_caption(label, robot.now_s(), running->describe())));
-    }
-    ++tick;
-  }, req.tree_file, &req.monitor);
+  const SessionResult run = session.run(
+      run_executor_options(req),
+      [&](double period_s) {
+        robot.advance(period_s);
+        if (video && tick % frame_every == 0) {
+          video->write(render_picture(robot, recorder.trail(), targets,
+                                      frame_caption(label, robot.now_s(), running->describe())));
+        }
+        ++tick;
+      },
+      req.tree_file, &req.monitor);
 
   SimTrialReport report;
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

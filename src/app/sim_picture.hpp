@@ -17,7 +17,6 @@ namespace c2f::app {
 /// (one per object, nullopt: none). Every stage has a legend entry, so a video's frames keep one
 /// size; the title names the robot's realism profile.
 cv::Mat render_picture(const sim::SimRobot& robot, const std::vector<SimRecorder::Point>& trail,
-                       const std::vector<std::optional<geometry::Pose2>>& targets,
-                       const sim::OverviewCaption& caption);
+                       const std::vector<std::optional<geometry::Pose2>>& targets, const sim::OverviewCaption& caption);
 
 }  // namespace c2f::app

@@ -21,7 +21,7 @@ struct SimTrialReport {
   std::int64_t ticks = 0;
   double sim_time_s = 0, wall_time_s = 0;
   std::string realism;
-  std::vector<ObjectMetrics> metrics;  ///< one per object, scene order
+  std::vector<ObjectMetrics> metrics;                ///< one per object, scene order
   std::vector<std::optional<std::string>> moved_by;  ///< per object (SimRecorder::moved_by)
 };
 

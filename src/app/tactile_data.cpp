@@ -33,9 +33,8 @@ Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; 
 double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
 /// The planar object pose that puts the requested contact in front of the sensor, or false.
-bool place(const sim::ObjectSpec& spec, ContactKind kind, const Eigen::Vector2d& p_S,
-           double heading, double alpha, double penetration, double R, std::mt19937_64& rng,
-           geometry::Pose2& pose) {
+bool place(const sim::ObjectSpec& spec, ContactKind kind, const Eigen::Vector2d& p_S, double heading, double alpha,
+           double penetration, double R, std::mt19937_64& rng, geometry::Pose2& pose) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::Vector2d n_in = unit(heading + alpha);  // from the dome into the object
   const auto& fp = spec.footprint_m;
@@ -70,8 +69,8 @@ bool place(const sim::ObjectSpec& spec, ContactKind kind, const Eigen::Vector2d&
   }
   // Edge: vertex k pointing at the dome, turned within its normal cone.
   const Eigen::Vector2d v = fp[k], prev = fp[(k + n - 1) % n], next = fp[(k + 1) % n];
-  const double exterior = std::abs(std::atan2((v - prev).x() * (next - v).y() - (v - prev).y() * (next - v).x(),
-                                              (v - prev).dot(next - v)));
+  const double exterior =
+      std::abs(std::atan2((v - prev).x() * (next - v).y() - (v - prev).y() * (next - v).x(), (v - prev).dot(next - v)));
   const Eigen::Vector2d bisector_O = ((v - prev).normalized() - (next - v).normalized());
   const double jitter = 0.7 * exterior / 2 * u(rng);
   // The bisector (outward at the vertex) must point back at the dome: along -n_in.
@@ -85,9 +84,8 @@ bool place(const sim::ObjectSpec& spec, ContactKind kind, const Eigen::Vector2d&
 
 }  // namespace
 
-std::vector<TactileSample> make_tactile_samples(const sim::Scene& scene,
-                                                const std::vector<sim::ObjectSpec>& objects, int n,
-                                                std::uint64_t seed) {
+std::vector<TactileSample> make_tactile_samples(const sim::Scene& scene, const std::vector<sim::ObjectSpec>& objects,
+                                                int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::size_t> pick_object(0, objects.size() - 1);
   std::uniform_real_distribution<double> unit01(0.0, 1.0), angle(-45.0, 45.0), heading(-kPi, kPi);

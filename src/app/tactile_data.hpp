@@ -27,9 +27,8 @@ struct TactileSample {
 };
 
 /// Draws contacts until `n` usable ones (depth 0.2-4.9 mm) are made. Deterministic for a seed.
-std::vector<TactileSample> make_tactile_samples(const sim::Scene& scene,
-                                                const std::vector<sim::ObjectSpec>& objects, int n,
-                                                std::uint64_t seed);
+std::vector<TactileSample> make_tactile_samples(const sim::Scene& scene, const std::vector<sim::ObjectSpec>& objects,
+                                                int n, std::uint64_t seed);
 
 robot::TactileCalibration scene_tactile_calibration(const sim::Scene& scene);
 

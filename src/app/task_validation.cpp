@@ -23,7 +23,7 @@ using tinyxml2::XMLElement;
 
 /// Input ports the skills read with try_get_input: unset means "not given", not a mistake.
 const std::set<std::pair<std::string, std::string>> kOptionalInputs = {
-    {"CoarseReach", "look_from"},  {"PushStage1", "object_pose"}, {"PushStage2", "object_pose"},
+    {"CoarseReach", "look_from"},     {"PushStage1", "object_pose"}, {"PushStage2", "object_pose"},
     {"PushStage2", "start_estimate"}, {"PushStage3", "object_pose"}, {"SingleStagePush", "object_pose"}};
 
 /// Skill ports holding the object pose a push must reach.
@@ -48,7 +48,7 @@ std::string element_text(const XMLElement& e) {
 /// One blackboard scope: the root's or a SubTree instance's.
 struct Scope {
   Scope* parent = nullptr;
-  const XMLElement* subtree = nullptr;  ///< the SubTree element that made it (null: root)
+  const XMLElement* subtree = nullptr;       ///< the SubTree element that made it (null: root)
   std::map<std::string, std::string> remap;  ///< local port -> key in the parent scope
   std::set<std::string> set_keys;
   std::map<std::string, std::string> values;  ///< literal values known before the run
@@ -122,18 +122,20 @@ class Walker {
     const Resolved r = resolve(scope, key);
     if (!reported_.insert({r.mapped_by != nullptr ? r.mapped_by : &e, r.key}).second) return;
     if (r.mapped_by != nullptr) {
-      problems.push_back({where(*r.mapped_by), element_text(*r.mapped_by), r.mapped_port, "",
-                          fmt::format("{}=\"{{{}}}\": the blackboard key '{}' is never set (read by <{}> {} at line {})",
-                                      r.mapped_port, r.key, r.key, node, port, e.GetLineNum()),
-                          fmt::format("set '{}' in the scene (<Entry key=\"{}\" value=\"...\"/> in <Blackboard>, or a "
-                                      "<Target name=\"{}\">), with --set {}=..., or write the value in {}=\"...\"",
-                                      r.key, r.key, r.key, r.key, r.mapped_port)});
+      problems.push_back(
+          {where(*r.mapped_by), element_text(*r.mapped_by), r.mapped_port, "",
+           fmt::format("{}=\"{{{}}}\": the blackboard key '{}' is never set (read by <{}> {} at line {})",
+                       r.mapped_port, r.key, r.key, node, port, e.GetLineNum()),
+           fmt::format("set '{}' in the scene (<Entry key=\"{}\" value=\"...\"/> in <Blackboard>, or a "
+                       "<Target name=\"{}\">), with --set {}=..., or write the value in {}=\"...\"",
+                       r.key, r.key, r.key, r.key, r.mapped_port)});
     } else if (scope.parent != nullptr && r.scope == &scope) {
-      problems.push_back({where(e), element_text(e), port, "",
-                          fmt::format("{}=\"{{{}}}\": the key '{}' is local to the subtree and set by no node before it",
-                                      port, key, key),
-                          fmt::format("map it on {} at line {}: {}=\"{{outer_key}}\" or {}=\"value\"",
-                                      element_text(*scope.subtree), scope.subtree->GetLineNum(), key, key)});
+      problems.push_back(
+          {where(e), element_text(e), port, "",
+           fmt::format("{}=\"{{{}}}\": the key '{}' is local to the subtree and set by no node before it", port, key,
+                       key),
+           fmt::format("map it on {} at line {}: {}=\"{{outer_key}}\" or {}=\"value\"", element_text(*scope.subtree),
+                       scope.subtree->GetLineNum(), key, key)});
     } else {
       problems.push_back({where(e), element_text(e), port, "",
                           fmt::format("{}=\"{{{}}}\": the blackboard key '{}' is set by neither the scene, --set, nor "
@@ -198,8 +200,8 @@ class Walker {
     if (!object && scene_->objects.size() == 1) object = 0;
     if (!checked_targets_.insert({*value, object.value_or(SIZE_MAX)}).second) return;
     for (const PlacementProblem& p : app::check_target(*scene_, target, object)) {
-      problems.push_back({where(e), element_text(e), port, object ? scene_->objects[*object].name : "",
-                          p.message + source, p.fix});
+      problems.push_back(
+          {where(e), element_text(e), port, object ? scene_->objects[*object].name : "", p.message + source, p.fix});
     }
   }
 
@@ -228,10 +230,10 @@ class Walker {
   void walk(const XMLElement& e, Scope& scope, int depth) {
     const std::string tag = e.Name();
     if (tag == "SubTree") return walk_subtree(e, scope, depth);
-    const std::string node = (tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") &&
-                                     e.Attribute("ID")
-                                 ? e.Attribute("ID")
-                                 : tag;
+    const std::string node =
+        (tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") && e.Attribute("ID")
+            ? e.Attribute("ID")
+            : tag;
     if (node == "CoarseReach") note_coarse_reach(e, scope);
     std::vector<std::string> outputs;
     if (const bt::NodeManifest* m = factory_.manifest(node)) {
@@ -306,8 +308,8 @@ std::vector<TaskProblem> validate_task(const bt::Factory& factory, const std::st
   if (scene != nullptr) {
     for (const PlacementProblem& p : check_objects(*scene)) {
       const sim::SceneObject& o = scene->objects[*p.object];
-      problems.push_back({o.defined_at, fmt::format("<Object type=\"{}\">", o.type), p.attribute, o.name, p.message,
-                          p.fix});
+      problems.push_back(
+          {o.defined_at, fmt::format("<Object type=\"{}\">", o.type), p.attribute, o.name, p.message, p.fix});
     }
   }
   tinyxml2::XMLDocument doc;

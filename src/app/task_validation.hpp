@@ -22,10 +22,10 @@ namespace c2f::app {
 /// One problem: where (file:line), the element and attribute, the object concerned (may be
 /// empty), what is wrong and how to fix it.
 struct TaskProblem {
-  std::string where;  ///< "trees/x.xml:12"
-  std::string element;  ///< "<SubTree ID=\"PackObject\" name=\"PackCan\">"
+  std::string where;      ///< "trees/x.xml:12"
+  std::string element;    ///< "<SubTree ID=\"PackObject\" name=\"PackCan\">"
   std::string attribute;  ///< "look_from" (may be empty)
-  std::string object;  ///< the scene object's name (may be empty)
+  std::string object;     ///< the scene object's name (may be empty)
   std::string message;
   std::string fix;
   /// "where: element attribute: [object: ]message; fix: fix" on one line.

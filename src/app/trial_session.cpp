@@ -6,8 +6,8 @@
 
 namespace c2f::app {
 
-TrialSession::TrialSession(robot::Robot& robot, const nodes::SkillWorkspace& workspace,
-                           nodes::SkillEventSink* events, std::string models_dir)
+TrialSession::TrialSession(robot::Robot& robot, const nodes::SkillWorkspace& workspace, nodes::SkillEventSink* events,
+                           std::string models_dir)
     : context_(std::make_shared<nodes::SkillContext>()), clock_(std::make_shared<bt::ManualClock>(robot.now_s())) {
   context_->robot = &robot;
   context_->events = events;

@@ -45,9 +45,10 @@ void check_transitions_match(const bt::Tree& tree, const std::vector<db::Transit
   for (const db::TransitionRow& t : transitions) {
     const bt::TreeNode* node = t.uid >= 1 && t.uid <= tree.nodes().size() ? tree.nodes()[t.uid - 1u] : nullptr;
     if (node == nullptr || node->uid() != t.uid || node->path() != t.path) {
-      throw db::DbError(fmt::format("{}: its transitions do not match the tree: uid {} is '{}' in the log but {} in "
-                                    "the tree (was the tree file changed after the run?)",
-                                    what, t.uid, t.path, node ? "'" + node->path() + "'" : std::string("no node")));
+      throw db::DbError(
+          fmt::format("{}: its transitions do not match the tree: uid {} is '{}' in the log but {} in "
+                      "the tree (was the tree file changed after the run?)",
+                      what, t.uid, t.path, node ? "'" + node->path() + "'" : std::string("no node")));
     }
   }
 }

@@ -31,8 +31,7 @@ std::any any_of_value(const script::Value& v) {
 }  // namespace
 
 Blackboard::Blackboard(Ptr parent)
-    : parent_(parent),
-      layout_version_(parent ? parent->layout_version_ : std::make_shared<std::uint64_t>(0)) {}
+    : parent_(parent), layout_version_(parent ? parent->layout_version_ : std::make_shared<std::uint64_t>(0)) {}
 
 // Keys that resolved through this scope (remapped, autoremapped, "@") no longer do.
 Blackboard::~Blackboard() { layout_changed(); }
@@ -120,8 +119,8 @@ std::shared_ptr<Blackboard::Entry> Blackboard::declare(std::string_view key, con
     return entry;
   }
   if (entry->info.type() != info.type()) {
-    throw BlackboardError(fmt::format("entry '{}' has type {}, not {}", key, entry->info.name(&enums()),
-                                      info.name(&enums())));
+    throw BlackboardError(
+        fmt::format("entry '{}' has type {}, not {}", key, entry->info.name(&enums()), info.name(&enums())));
   }
   return entry;
 }
@@ -144,8 +143,8 @@ void Blackboard::write_any(std::string_view key, std::any value, const TypeInfo&
   try {
     converted = detail::convert_any(value, info, entry->info, enums());
   } catch (const std::exception& e) {
-    throw BlackboardError(fmt::format("cannot write to entry '{}' of type {}: {}", key, entry->info.name(&enums()),
-                                      e.what()));
+    throw BlackboardError(
+        fmt::format("cannot write to entry '{}' of type {}: {}", key, entry->info.name(&enums()), e.what()));
   }
   if (!converted) {
     throw BlackboardError(fmt::format("cannot write a {} to entry '{}' of type {}", info.name(&enums()), key,
@@ -171,8 +170,8 @@ std::any Blackboard::read_any(std::string_view key, const TypeInfo& info, bool& 
     throw BlackboardError(fmt::format("entry '{}' cannot be read as {}: {}", key, info.name(&enums()), e.what()));
   }
   if (!converted) {
-    throw BlackboardError(fmt::format("entry '{}' holds a {}, which cannot be read as {}", key,
-                                      from.name(&enums()), info.name(&enums())));
+    throw BlackboardError(fmt::format("entry '{}' holds a {}, which cannot be read as {}", key, from.name(&enums()),
+                                      info.name(&enums())));
   }
   found = true;
   return std::move(*converted);
@@ -194,8 +193,8 @@ script::Value Blackboard::converted_value(const Entry& entry, std::string_view k
   if (!entry.value.has_value()) return script::Value{};
   auto v = entry.info.to_value(entry.value);
   if (!v) {
-    throw BlackboardError(fmt::format("entry '{}' of type {} cannot be used in a script", key,
-                                      entry.info.name(&enums())));
+    throw BlackboardError(
+        fmt::format("entry '{}' of type {} cannot be used in a script", key, entry.info.name(&enums())));
   }
   return std::move(*v);
 }

@@ -44,9 +44,9 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
 
   /// A locked entry holds a value of its type (or none); an unlocked one a std::string (or none).
   struct Entry {
-    std::any value;                           ///< empty: declared, never written
-    TypeInfo info = TypeInfo::any_type();     ///< any_type(): not locked
-    std::uint64_t sequence_id = 0;            ///< incremented by every write
+    std::any value;                        ///< empty: declared, never written
+    TypeInfo info = TypeInfo::any_type();  ///< any_type(): not locked
+    std::uint64_t sequence_id = 0;         ///< incremented by every write
   };
 
   /// A new blackboard; `parent` for a SubTree scope (nullptr for a root).

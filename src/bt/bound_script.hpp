@@ -38,7 +38,7 @@ class BoundScript {
    private:
     struct Slot {
       bool resolved = false;
-      std::optional<std::int64_t> enumerator;   ///< the name's value as an enumerator
+      std::optional<std::int64_t> enumerator;    ///< the name's value as an enumerator
       std::shared_ptr<Blackboard::Entry> entry;  ///< what get_entry(name) gave; null: none
     };
     /// The slot, (re)resolved if the layout or the enumerators changed since it was filled.

@@ -16,8 +16,8 @@ std::string_view to_string(NodeStatus status) {
 }
 
 std::optional<NodeStatus> parse_node_status(std::string_view text) {
-  for (NodeStatus s : {NodeStatus::kIdle, NodeStatus::kRunning, NodeStatus::kSuccess, NodeStatus::kFailure,
-                       NodeStatus::kSkipped}) {
+  for (NodeStatus s :
+       {NodeStatus::kIdle, NodeStatus::kRunning, NodeStatus::kSuccess, NodeStatus::kFailure, NodeStatus::kSkipped}) {
     if (to_string(s) == text) return s;
   }
   return std::nullopt;

@@ -20,9 +20,7 @@ std::string_view to_string(NodeStatus status);
 std::optional<NodeStatus> parse_node_status(std::string_view text);
 
 /// SUCCESS or FAILURE.
-constexpr bool is_completed(NodeStatus s) {
-  return s == NodeStatus::kSuccess || s == NodeStatus::kFailure;
-}
+constexpr bool is_completed(NodeStatus s) { return s == NodeStatus::kSuccess || s == NodeStatus::kFailure; }
 
 /// Neither IDLE nor SKIPPED.
 constexpr bool is_active(NodeStatus s) { return s != NodeStatus::kIdle && s != NodeStatus::kSkipped; }

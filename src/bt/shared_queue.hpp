@@ -16,7 +16,7 @@ using SharedQueue = std::shared_ptr<std::deque<T>>;
 /// "a;b;c" -> a queue of T, each item parsed by StringConverter<T> (ConversionError naming the
 /// item); "" -> an empty queue. Text form: the items joined by ';'.
 template <class T>
-  requires HasStringConverter<T>
+requires HasStringConverter<T>
 struct StringConverter<SharedQueue<T>> {
   static SharedQueue<T> parse(std::string_view text) {
     auto queue = std::make_shared<std::deque<T>>();

@@ -25,8 +25,7 @@ T parse_integer(std::string_view text, const char* what) {
   T value{};
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) {
-    if (ec == std::errc::result_out_of_range)
-      throw ConversionError(fmt::format("{} '{}' is out of range", what, text));
+    if (ec == std::errc::result_out_of_range) throw ConversionError(fmt::format("{} '{}' is out of range", what, text));
     throw ConversionError(fmt::format("expected {}, got '{}'", what, text));
   }
   return value;

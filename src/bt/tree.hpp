@@ -58,8 +58,7 @@ class Tree {
   /// it advances its world and clock, or waits). `progress` starts from zero and is updated
   /// before each tick. Exceptions from nodes or from `pause` propagate with the tree as it was
   /// (the caller should halt() it). Returns the last tick's status (IDLE when max_ticks is 0).
-  NodeStatus tick_while_running(const std::function<void()>& pause, std::int64_t max_ticks,
-                                TickProgress& progress);
+  NodeStatus tick_while_running(const std::function<void()>& pause, std::int64_t max_ticks, TickProgress& progress);
 
   Blackboard::Ptr root_blackboard() const { return root_blackboard_; }
   void add_observer(std::shared_ptr<TransitionObserver> observer) { context_->add_observer(std::move(observer)); }

@@ -194,8 +194,7 @@ TreeNode* TreeBuilder::add_node(std::unique_ptr<TreeNode> node) {
   return raw;
 }
 
-void TreeBuilder::bind_conditions(NodeConfig& config, const XMLElement* e, const Scope& scope,
-                                  const Label& label) {
+void TreeBuilder::bind_conditions(NodeConfig& config, const XMLElement* e, const Scope& scope, const Label& label) {
   for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
     const std::string_view name = a->Name();
     std::shared_ptr<const script::Program>* slot = nullptr;
@@ -214,8 +213,8 @@ void TreeBuilder::bind_conditions(NodeConfig& config, const XMLElement* e, const
   }
 }
 
-void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, const XMLElement* e,
-                             const Scope& scope, const Label& label) {
+void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, const XMLElement* e, const Scope& scope,
+                             const Label& label) {
   const bool explicit_form = is_explicit_kind(e->Name());
   for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
     const std::string_view name = a->Name();
@@ -242,8 +241,9 @@ void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, c
       text = *info.default_value;
     } else {
       if (info.required()) {
-        fail(scope, e, fmt::format("{}: missing required port '{}' ({}){}", label(), port, info.type.name(&enums),
-                                   info.description.empty() ? "" : ": " + info.description));
+        fail(scope, e,
+             fmt::format("{}: missing required port '{}' ({}){}", label(), port, info.type.name(&enums),
+                         info.description.empty() ? "" : ": " + info.description));
       }
       continue;
     }
@@ -275,25 +275,29 @@ void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, c
                                       *literal, label, port, info.type.name(&enums), scope.file->display_name,
                                       e->GetLineNum(), why));
         }
-        fail(scope, e, fmt::format("{} port '{}': type clash on blackboard key '{}': the port is {}, but the entry is "
-                                   "already {} ({})",
-                                   label(), port, key, info.type.name(&enums), previous_type, err.what()));
+        fail(scope, e,
+             fmt::format("{} port '{}': type clash on blackboard key '{}': the port is {}, but the entry is "
+                         "already {} ({})",
+                         label(), port, key, info.type.name(&enums), previous_type, err.what()));
       }
     } else if (info.direction == PortDirection::kOutput) {
-      fail(scope, e, fmt::format("{}: output port '{}' must be a blackboard key such as {{{}}}, not '{}'", label(),
-                                 port, port, text));
+      fail(scope, e,
+           fmt::format("{}: output port '{}' must be a blackboard key such as {{{}}}, not '{}'", label(), port, port,
+                       text));
     } else if (info.type.is_any()) {
       b.literal = std::any(text);
     } else if (info.type.parsable()) {
       try {
         b.literal = info.type.parse(text, enums);
       } catch (const std::exception& err) {
-        fail(scope, e, fmt::format("{} port '{}' ({}): bad value '{}': {}", label(), port, info.type.name(&enums), text,
-                                   err.what()));
+        fail(scope, e,
+             fmt::format("{} port '{}' ({}): bad value '{}': {}", label(), port, info.type.name(&enums), text,
+                         err.what()));
       }
     } else {
-      fail(scope, e, fmt::format("{} port '{}' has type {}, which cannot be written as text; use a blackboard key",
-                                 label(), port, info.type.name(&enums)));
+      fail(scope, e,
+           fmt::format("{} port '{}' has type {}, which cannot be written as text; use a blackboard key", label(), port,
+                       info.type.name(&enums)));
     }
     config.ports.emplace(port, std::move(b));
   }
@@ -314,8 +318,7 @@ TreeNode* TreeBuilder::build_element(const XMLElement* e, const ElementType& ele
   const Label label = [e, type] { return node_label(e, type); };
   const std::size_t n = count_children(e);
   if (n < manifest->min_children || n > manifest->max_children) {
-    fail(scope, e,
-         fmt::format("{} {} {}; it has {}", to_string(manifest->kind), label(), children_rule(*manifest), n));
+    fail(scope, e, fmt::format("{} {} {}; it has {}", to_string(manifest->kind), label(), children_rule(*manifest), n));
   }
   NodeConfig config = base_config(e, scope, type, std::move(path));
   bind_ports(config, *manifest, e, scope, label);
@@ -338,8 +341,9 @@ TreeNode* TreeBuilder::build_element(const XMLElement* e, const ElementType& ele
   auto* control = dynamic_cast<ControlNode*>(raw);
   auto* decorator = dynamic_cast<DecoratorNode*>(raw);
   if (control == nullptr && decorator == nullptr) {
-    fail(scope, e, fmt::format("{} is registered as a {} but is not a control or decorator class", label(),
-                               to_string(manifest->kind)));
+    fail(scope, e,
+         fmt::format("{} is registered as a {} but is not a control or decorator class", label(),
+                     to_string(manifest->kind)));
   }
   for (Child& c : children_of(e, scope, raw->path())) {
     TreeNode* child = build_element(c.element, c.type, scope, std::move(c.path), depth + 1);
@@ -365,7 +369,8 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
     fail(scope, e, fmt::format("recursive subtree: {} -> {}", fmt::join(scope.subtree_stack, " -> "), id));
   }
   const std::string label = fmt::format("SubTree '{}'", id);
-  if (count_children(e) != 0) fail(scope, e, fmt::format("{} must not have children; it has {}", label, count_children(e)));
+  if (count_children(e) != 0)
+    fail(scope, e, fmt::format("{} must not have children; it has {}", label, count_children(e)));
   const TreeDefinition& def = it->second;
 
   auto child_bb = Blackboard::create(scope.blackboard);
@@ -393,8 +398,9 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
     for (const auto& [port, info] : m->second.ports) {
       if (remapping.count(port) != 0) continue;
       if (!info.default_value) {
-        fail(scope, e, fmt::format("{}: missing required port '{}' (declared without a default in <TreeNodesModel>)",
-                                   label, port));
+        fail(scope, e,
+             fmt::format("{}: missing required port '{}' (declared without a default in <TreeNodesModel>)", label,
+                         port));
       }
       remapping.emplace(port, *info.default_value);
     }
@@ -427,7 +433,8 @@ TreeNode* TreeBuilder::build_subtree(const XMLElement* e, const std::string& id,
   Scope inner{child_bb, def.file, scope.subtree_stack};
   inner.subtree_stack.push_back(id);
   const std::size_t n = count_children(def.element);
-  if (n != 1) fail(inner, def.element, fmt::format("BehaviorTree '{}' must have exactly one root node; it has {}", id, n));
+  if (n != 1)
+    fail(inner, def.element, fmt::format("BehaviorTree '{}' must have exactly one root node; it has {}", id, n));
   const XMLElement* root_element = def.element->FirstChildElement();
   const ElementType root_type = type_of(root_element, inner);
   raw->set_child(build_element(root_element, root_type, inner,

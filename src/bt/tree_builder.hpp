@@ -33,7 +33,7 @@ class TreeBuilder {
   };
   /// What an element stands for. The views point into the XML document.
   struct ElementType {
-    std::string_view id;                     ///< the type ID; the BehaviorTree ID for a SubTree
+    std::string_view id;  ///< the type ID; the BehaviorTree ID for a SubTree
     bool is_subtree = false;
     const NodeManifest* manifest = nullptr;  ///< the registered type (null: none, or a SubTree)
   };
@@ -58,8 +58,7 @@ class TreeBuilder {
   using Label = std::function<std::string()>;
   void bind_ports(NodeConfig& config, const NodeManifest& manifest, const tinyxml2::XMLElement* element,
                   const Scope& scope, const Label& label);
-  void bind_conditions(NodeConfig& config, const tinyxml2::XMLElement* element, const Scope& scope,
-                       const Label& label);
+  void bind_conditions(NodeConfig& config, const tinyxml2::XMLElement* element, const Scope& scope, const Label& label);
   NodeConfig base_config(const tinyxml2::XMLElement* element, const Scope& scope, std::string_view type_id,
                          std::string path);
   TreeNode* add_node(std::unique_ptr<TreeNode> node);

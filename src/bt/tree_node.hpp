@@ -40,11 +40,11 @@ std::string_view attribute_name(PostCondition c);
 
 /// The value a port has in one node instance: the XML attribute, or the port's default.
 struct PortBinding {
-  std::string text;         ///< as written ("{key}", "3.5", ...)
-  bool is_key = false;      ///< text is a blackboard pointer
-  std::string key;          ///< the key when is_key ("@k" for the root, port name for "{=}")
+  std::string text;                      ///< as written ("{key}", "3.5", ...)
+  bool is_key = false;                   ///< text is a blackboard pointer
+  std::string key;                       ///< the key when is_key ("@k" for the root, port name for "{=}")
   TypeInfo type = TypeInfo::any_type();  ///< the port's declared type
-  std::any literal;         ///< for a literal of a parsable type: its value, converted at load
+  std::any literal;                      ///< for a literal of a parsable type: its value, converted at load
 };
 
 /// Everything a node instance is built from. Filled by the Factory; a test may fill it by hand
@@ -141,7 +141,8 @@ class TreeNode {
 
  private:
   void notify(NodeStatus previous, NodeStatus current) const {
-    if (config_.context != nullptr && config_.context->has_observers()) config_.context->notify(*this, previous, current);
+    if (config_.context != nullptr && config_.context->has_observers())
+      config_.context->notify(*this, previous, current);
   }
   [[noreturn]] void throw_set_idle() const;
   /// The binding of `port`, nullptr when unconnected.
@@ -162,7 +163,6 @@ class TreeNode {
   std::unique_ptr<ConditionScripts> conditions_;  ///< null when the node has none
 };
 
-
 template <class T>
 std::optional<T> TreeNode::try_get_input(std::string_view port) const {
   const PortBinding* b = binding(port);
@@ -173,7 +173,8 @@ std::optional<T> TreeNode::try_get_input(std::string_view port) const {
     if (b->literal.has_value()) {
       if (const T* v = std::any_cast<T>(&b->literal)) return *v;
       if (auto c = detail::convert_any(b->literal, b->type, info, *config_.enums)) return std::any_cast<T>(*c);
-      throw_port_error(port, "holds a " + b->type.name(config_.enums.get()) + ", not a " + info.name(config_.enums.get()));
+      throw_port_error(port,
+                       "holds a " + b->type.name(config_.enums.get()) + ", not a " + info.name(config_.enums.get()));
     }
     return std::any_cast<T>(info.parse(b->text, *config_.enums));
   } catch (const PortError&) {

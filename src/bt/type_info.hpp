@@ -183,7 +183,9 @@ TypeInfo TypeInfo::of() {
       return static_cast<std::int64_t>(std::any_cast<T>(v));
     };
   } else if constexpr (std::is_same_v<T, std::string>) {
-    info.to_value_ = [](const std::any& v) -> std::optional<script::Value> { return std::any_cast<const std::string&>(v); };
+    info.to_value_ = [](const std::any& v) -> std::optional<script::Value> {
+      return std::any_cast<const std::string&>(v);
+    };
   }
   if constexpr (std::is_arithmetic_v<T>) {
     info.from_value_ = [](const script::Value& v) -> std::optional<std::any> {

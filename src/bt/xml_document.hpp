@@ -16,7 +16,7 @@
 namespace c2f::bt {
 
 struct XmlFile {
-  std::string display_name;  ///< as given (for messages)
+  std::string display_name;         ///< as given (for messages)
   std::filesystem::path directory;  ///< includes resolve against it
   tinyxml2::XMLDocument document;
 };
@@ -59,7 +59,7 @@ class XmlDocumentSet {
   void read_models(const XmlFile& file, const tinyxml2::XMLElement* models);
 
   std::vector<std::unique_ptr<XmlFile>> files_;
-  std::set<std::filesystem::path> loaded_;   ///< canonical paths already parsed
+  std::set<std::filesystem::path> loaded_;    ///< canonical paths already parsed
   std::vector<std::filesystem::path> stack_;  ///< canonical paths being parsed (cycle check)
   std::map<std::string, TreeDefinition, std::less<>> trees_;
   std::map<std::string, SubTreeModel, std::less<>> subtree_models_;

@@ -24,9 +24,7 @@ bool along_length(double theta_rad, double normal_rad) {
 }
 }  // namespace
 
-bool is_valid(const Footprint& f) {
-  return f.length_m > 0 && f.width_m > 0 && (f.faces == 0 || f.faces >= 3);
-}
+bool is_valid(const Footprint& f) { return f.length_m > 0 && f.width_m > 0 && (f.faces == 0 || f.faces >= 3); }
 
 std::vector<double> face_normals_rad(const Footprint& f, double theta_rad) {
   std::vector<double> normals;

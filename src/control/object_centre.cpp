@@ -23,16 +23,15 @@ Eigen::Vector2d estimate_contact_point(const geometry::Pose2& X_TableSensor, dou
 }
 
 Eigen::Vector2d estimate_object_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
-                                       double contact_depth_m, double contact_angle_rad,
-                                       double half_extent_m, double contact_offset_m) {
+                                       double contact_depth_m, double contact_angle_rad, double half_extent_m,
+                                       double contact_offset_m) {
   return estimate_contact_point(X_TableSensor, dome_radius_m, contact_depth_m, contact_angle_rad) +
          half_extent_m * inward_normal(X_TableSensor, contact_angle_rad) -
          contact_offset_m * left_tangent(X_TableSensor, contact_angle_rad);
 }
 
-double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
-                                 double contact_depth_m, double contact_angle_rad,
-                                 double half_extent_m, const Eigen::Vector2d& p_centre) {
+double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m, double contact_depth_m,
+                                 double contact_angle_rad, double half_extent_m, const Eigen::Vector2d& p_centre) {
   const Eigen::Vector2d centred =
       estimate_object_centre(X_TableSensor, dome_radius_m, contact_depth_m, contact_angle_rad, half_extent_m, 0);
   return left_tangent(X_TableSensor, contact_angle_rad).dot(centred - p_centre);

@@ -17,14 +17,13 @@ namespace c2f::control {
 /// left tangent t (y_S turned by alpha): the sideways distance the sensor has slid along the face
 /// since it touched the face's centre (TactilePusher::contact_offset_m).
 Eigen::Vector2d estimate_object_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
-                                       double contact_depth_m, double contact_angle_rad,
-                                       double half_extent_m, double contact_offset_m);
+                                       double contact_depth_m, double contact_angle_rad, double half_extent_m,
+                                       double contact_offset_m);
 
 /// The contact offset o (see estimate_object_centre) that puts the estimated centre at
 /// `p_centre`: used to carry the offset from one push to the next.
-double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m,
-                                 double contact_depth_m, double contact_angle_rad,
-                                 double half_extent_m, const Eigen::Vector2d& p_centre);
+double contact_offset_for_centre(const geometry::Pose2& X_TableSensor, double dome_radius_m, double contact_depth_m,
+                                 double contact_angle_rad, double half_extent_m, const Eigen::Vector2d& p_centre);
 
 /// The contact offset o (see estimate_object_centre) after the object has turned by `turn_rad`
 /// (counter-clockwise: the change of the pushed face's normal in the table frame) about its centre

@@ -12,14 +12,12 @@ namespace c2f::control {
 
 using geometry::kPi;
 
-double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
-                                  const Eigen::Vector2d& p_target) {
+double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target) {
   const Eigen::Vector2d d = p_target - p_objectCentre;
   return std::atan2(d.y(), d.x());
 }
 
-PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint,
-                          double push_direction_rad) {
+PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint, double push_direction_rad) {
   if (!is_valid(footprint)) {
     throw std::invalid_argument("choose_push_face: footprint sizes must be positive, faces 0 or >= 3");
   }
@@ -46,15 +44,13 @@ PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footpr
   return best;
 }
 
-PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                   const Footprint& footprint, double push_direction_rad,
-                   const PushPlanParams& params) {
+PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object, const Footprint& footprint,
+                   double push_direction_rad, const PushPlanParams& params) {
   PushPlan plan;
   plan.face = choose_push_face(object, footprint, push_direction_rad);
   // Into the face, expressed near the current wrist angle.
   const double into_face = plan.face.outward_normal_rad + kPi;
-  plan.heading_rad =
-      X_TableFlange_now.r_rad + geometry::wrap_angle(into_face - X_TableFlange_now.r_rad);
+  plan.heading_rad = X_TableFlange_now.r_rad + geometry::wrap_angle(into_face - X_TableFlange_now.r_rad);
   // The wrist's r is limited to [-pi, pi]: past it, take the same heading the long way round.
   if (std::abs(plan.heading_rad) > kPi) plan.heading_rad = geometry::wrap_angle(plan.heading_rad);
   const Eigen::Vector2d heading{std::cos(plan.heading_rad), std::sin(plan.heading_rad)};

@@ -14,8 +14,7 @@ namespace c2f::control {
 /// larger) is, for a rectangle aligned with the table, the face most opposed to this direction;
 /// choose_push_face on it keeps that rule and extends it to any orientation and face count (an
 /// octagon at (270, 70) mm with the target at (380, 0) mm is pushed at -45 deg, not along x).
-double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre,
-                                  const Eigen::Vector2d& p_target);
+double initial_push_direction_rad(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target);
 
 /// One face of the object's footprint.
 struct PushFace {
@@ -35,8 +34,7 @@ struct PushFace {
 /// normal points most nearly against that direction (the side facing away from the target); on
 /// a round footprint the point straight against it. `object`: centre and orientation.
 /// Throws std::invalid_argument for an invalid footprint.
-PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint,
-                          double push_direction_rad);
+PushFace choose_push_face(const geometry::Pose2& object, const Footprint& footprint, double push_direction_rad);
 
 struct PushPlanParams {
   /// Height of the dome's centre above the table while pushing, m.
@@ -68,14 +66,13 @@ struct PushPlan {
 /// Plans the push of `object` along `push_direction_rad` from the arm's current pose.
 /// `heading_rad` is chosen equal to the end effector's r modulo 2 pi so the wrist turns at most
 /// half a turn, unless that would leave r's range [-pi, pi] (then the wrist turns the other way).
-PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object,
-                   const Footprint& footprint, double push_direction_rad,
-                   const PushPlanParams& params);
+PushPlan plan_push(const geometry::Pose4& X_TableFlange_now, const geometry::Pose2& object, const Footprint& footprint,
+                   double push_direction_rad, const PushPlanParams& params);
 
 /// The push directions (rad) of the faces of `footprint` that advance the object toward
 /// `p_target` (within 90 deg of the direction to it), most direct first; for a round footprint
-/// the direct one, then 30 and 60 deg either side of it. The first is the paper's choice; the others are the fall-backs when its
-/// push pose is out of the arm's reach.
+/// the direct one, then 30 and 60 deg either side of it. The first is the paper's choice; the others are the fall-backs
+/// when its push pose is out of the arm's reach.
 std::vector<double> push_directions_toward(const geometry::Pose2& object, const Footprint& footprint,
                                            const Eigen::Vector2d& p_target);
 

@@ -30,17 +30,15 @@ SensorMove clamp_move(const SensorMove& move, const SensorMoveClamps& clamps);
 
 /// The sensor frame in the table frame for an end effector at `X_TableFlange` whose dome centre
 /// sits at `p_FlangeSensor_m` (x, y in the flange frame; S is not rotated against the flange).
-geometry::Pose2 sensor_pose(const geometry::Pose4& X_TableFlange,
-                            const Eigen::Vector2d& p_FlangeSensor_m);
+geometry::Pose2 sensor_pose(const geometry::Pose4& X_TableFlange, const Eigen::Vector2d& p_FlangeSensor_m);
 
 /// The end-effector target after applying `move` (clamped by `clamps`) to the sensor of the arm
 /// at `X_TableFlange`. Height z is kept; r changes by exactly the yaw (never wrapped).
-geometry::Pose4 compose_sensor_move(const geometry::Pose4& X_TableFlange,
-                                    const Eigen::Vector2d& p_FlangeSensor_m,
+geometry::Pose4 compose_sensor_move(const geometry::Pose4& X_TableFlange, const Eigen::Vector2d& p_FlangeSensor_m,
                                     const SensorMove& move, const SensorMoveClamps& clamps);
 
 /// The end-effector pose that puts the sensor frame at `X_TableSensor`, at height `z_m`.
-geometry::Pose4 flange_for_sensor(const geometry::Pose2& X_TableSensor,
-                                  const Eigen::Vector2d& p_FlangeSensor_m, double z_m);
+geometry::Pose4 flange_for_sensor(const geometry::Pose2& X_TableSensor, const Eigen::Vector2d& p_FlangeSensor_m,
+                                  double z_m);
 
 }  // namespace c2f::control

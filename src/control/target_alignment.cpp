@@ -8,8 +8,7 @@
 
 namespace c2f::control {
 
-double bearing_to_point_rad(const geometry::Pose2& X_TableSensor,
-                            const Eigen::Vector2d& p_Table_target) {
+double bearing_to_point_rad(const geometry::Pose2& X_TableSensor, const Eigen::Vector2d& p_Table_target) {
   const Eigen::Vector2d d = p_Table_target - X_TableSensor.position();
   return geometry::wrap_angle(std::atan2(d.y(), d.x()) - X_TableSensor.theta_rad);
 }
@@ -66,8 +65,8 @@ std::vector<double> stage2_push_directions_rad(const Eigen::Vector2d& p_Table_ob
   return directions;
 }
 
-double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
-                                 const geometry::Pose2& target, int faces) {
+double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre, const geometry::Pose2& target,
+                                 int faces) {
   return stage2_push_directions_rad(p_Table_objectCentre, target, faces).front();
 }
 

@@ -12,8 +12,7 @@ namespace c2f::control {
 
 /// Bearing of the point `p_Table_target` seen from the sensor at `X_TableSensor` (planar).
 /// Stage 1 and the single-stage pusher drive this to a reference of 0 (push toward the target).
-double bearing_to_point_rad(const geometry::Pose2& X_TableSensor,
-                            const Eigen::Vector2d& p_Table_target);
+double bearing_to_point_rad(const geometry::Pose2& X_TableSensor, const Eigen::Vector2d& p_Table_target);
 
 /// Bearing of a fixed table-frame direction `direction_rad` seen from the sensor. Stage 2 pushes
 /// in a fixed direction: drive this bearing to 0, which is the paper's fixed reference bearing.
@@ -49,8 +48,7 @@ double stage3_lookahead_m(double lookahead_m, double remaining_m);
 /// hexagon is pushed along the face normal 30 deg off it. Of two equally direct directions the
 /// one that also advances toward the target along the line wins. `faces`: as control::Footprint
 /// (0, round: treated as 4). When the centre is on the line, pushes toward +normal.
-double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre,
-                                 const geometry::Pose2& target, int faces);
+double stage2_push_direction_rad(const Eigen::Vector2d& p_Table_objectCentre, const geometry::Pose2& target, int faces);
 
 /// Every push direction that closes on the line square to a face at the target orientation,
 /// best first (stage2_push_direction_rad is the first): the fall-backs when a push pose is out

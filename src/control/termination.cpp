@@ -5,8 +5,7 @@
 
 namespace c2f::control {
 
-bool stage1_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
-                 double radius_m) {
+bool stage1_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target, double radius_m) {
   return (p_objectCentre - p_target).norm() <= radius_m;
 }
 
@@ -27,24 +26,23 @@ double remaining_to_target_line(const Eigen::Vector2d& p_objectCentre, const geo
   return -signed_distance_to_target_line(p_objectCentre, target) / closing;
 }
 
-bool stage2_done(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target,
-                 double push_direction_rad, double tolerance_m) {
+bool stage2_done(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target, double push_direction_rad,
+                 double tolerance_m) {
   return remaining_to_target_line(p_objectCentre, target, push_direction_rad) <= tolerance_m;
 }
 
-double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre,
-                                 const Eigen::Vector2d& p_target, double push_direction_rad) {
+double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
+                                 double push_direction_rad) {
   const Eigen::Vector2d direction{std::cos(push_direction_rad), std::sin(push_direction_rad)};
   return direction.dot(p_target - p_objectCentre);
 }
 
-bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
-                 double push_direction_rad, double tolerance_m) {
+bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target, double push_direction_rad,
+                 double tolerance_m) {
   return remaining_along_push_line(p_objectCentre, p_target, push_direction_rad) <= tolerance_m;
 }
 
-bool single_stage_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
-                       double tolerance_m) {
+bool single_stage_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target, double tolerance_m) {
   return (p_objectCentre - p_target).norm() <= tolerance_m;
 }
 

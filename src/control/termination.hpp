@@ -8,8 +8,7 @@
 namespace c2f::control {
 
 /// Stage 1: the object's centre is within `radius_m` of the target position.
-bool stage1_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
-                 double radius_m);
+bool stage1_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target, double radius_m);
 
 /// Stage 1's other end: the push is carrying the object past the target, so pushing on cannot
 /// bring it within the radius; its distance to the target (`distance_m`) has grown more than
@@ -28,22 +27,21 @@ double remaining_to_target_line(const Eigen::Vector2d& p_objectCentre, const geo
 
 /// Stage 2: the object's centre has reached the target line along the push: the distance still to
 /// go is below `tolerance_m` (an estimate already past the line counts as reached).
-bool stage2_done(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target,
-                 double push_direction_rad, double tolerance_m);
+bool stage2_done(const Eigen::Vector2d& p_objectCentre, const geometry::Pose2& target, double push_direction_rad,
+                 double tolerance_m);
 
 /// Distance (m) still to go along the push line from the object's centre to the target,
 /// measured along `push_direction_rad` (table frame); negative once past the target.
-double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre,
-                                 const Eigen::Vector2d& p_target, double push_direction_rad);
+double remaining_along_push_line(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
+                                 double push_direction_rad);
 
 /// Stage 3: the object's centre has reached the target along the push line (remaining distance
 /// below `tolerance_m`, overshoot included).
-bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
-                 double push_direction_rad, double tolerance_m);
+bool stage3_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target, double push_direction_rad,
+                 double tolerance_m);
 
 /// Single-stage pusher (the paper's baseline, Lloyd & Lepora): the estimated object centre is
 /// within `tolerance_m` of the target position.
-bool single_stage_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target,
-                       double tolerance_m);
+bool single_stage_done(const Eigen::Vector2d& p_objectCentre, const Eigen::Vector2d& p_target, double tolerance_m);
 
 }  // namespace c2f::control

@@ -17,8 +17,7 @@ PinholeIntrinsics PinholeIntrinsics::from_fov(int width_px, int height_px, doubl
 
 std::optional<Eigen::Vector2d> project(const PinholeIntrinsics& K, const Eigen::Vector3d& p_C) {
   if (p_C.z() <= 1e-9) return std::nullopt;
-  return Eigen::Vector2d{K.fx_px * p_C.x() / p_C.z() + K.cx_px,
-                         K.fy_px * p_C.y() / p_C.z() + K.cy_px};
+  return Eigen::Vector2d{K.fx_px * p_C.x() / p_C.z() + K.cx_px, K.fy_px * p_C.y() / p_C.z() + K.cy_px};
 }
 
 Eigen::Vector3d unproject(const PinholeIntrinsics& K, const Eigen::Vector2d& uv, double z_m) {

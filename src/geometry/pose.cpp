@@ -20,8 +20,7 @@ Pose2 compose(const Pose2& X_AB, const Pose2& X_BC) {
 Pose2 inverse(const Pose2& X_AB) {
   const double c = std::cos(X_AB.theta_rad);
   const double s = std::sin(X_AB.theta_rad);
-  return {-(c * X_AB.x_m + s * X_AB.y_m), -(-s * X_AB.x_m + c * X_AB.y_m),
-          wrap_angle(-X_AB.theta_rad)};
+  return {-(c * X_AB.x_m + s * X_AB.y_m), -(-s * X_AB.x_m + c * X_AB.y_m), wrap_angle(-X_AB.theta_rad)};
 }
 
 Eigen::Isometry3d to_isometry(const Pose4& pose) {

@@ -24,18 +24,18 @@ inline constexpr std::size_t kReplyHeaderBytes = 22;
 
 /// The request types (BT.CPP Monitor::RequestType), with the payload of request and reply.
 enum class RequestType : std::uint8_t {
-  kFullTree = 'T',           ///< reply: the tree XML (groot_tree_xml)
-  kStatus = 'S',             ///< reply: 3 bytes per node, uid (u16 LE) then status code
-  kBlackboard = 'B',         ///< request: "name;name;..."; reply: MessagePack of {name: {key: value}}
-  kHookInsert = 'I',         ///< breakpoints (not supported by c2f: error reply)
+  kFullTree = 'T',    ///< reply: the tree XML (groot_tree_xml)
+  kStatus = 'S',      ///< reply: 3 bytes per node, uid (u16 LE) then status code
+  kBlackboard = 'B',  ///< request: "name;name;..."; reply: MessagePack of {name: {key: value}}
+  kHookInsert = 'I',  ///< breakpoints (not supported by c2f: error reply)
   kHookRemove = 'R',
   kBreakpointReached = 'N',  ///< sent by a BT.CPP server on its PUB socket
   kBreakpointUnlock = 'U',
-  kHooksDump = 'D',          ///< reply: JSON array of hooks ("[]": c2f has none)
+  kHooksDump = 'D',  ///< reply: JSON array of hooks ("[]": c2f has none)
   kRemoveAllHooks = 'A',
   kDisableAllHooks = 'X',
-  kToggleRecording = 'r',    ///< request: "start" | "stop"; reply to start: now, µs since epoch
-  kGetTransitions = 't',     ///< reply: 9 bytes per transition since the last call
+  kToggleRecording = 'r',  ///< request: "start" | "stop"; reply to start: now, µs since epoch
+  kGetTransitions = 't',   ///< reply: 9 bytes per transition since the last call
 };
 
 struct RequestHeader {

@@ -105,8 +105,8 @@ zmq::multipart_t Server::Impl::answer(const zmq::multipart_t& request) {
       if (!command) return error("must be 2 parts message");
       if (*command == "start") {
         board->start_recording();
-        const auto now = std::chrono::duration_cast<std::chrono::microseconds>(
-            std::chrono::system_clock::now().time_since_epoch());
+        const auto now =
+            std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch());
         reply.addstr(std::to_string(now.count()));
       } else if (*command == "stop") {
         board->stop_recording();
@@ -154,8 +154,7 @@ int Server::serve_until(std::chrono::steady_clock::time_point deadline) {
   int answered = 0;
   while (true) {
     const auto left = deadline - std::chrono::steady_clock::now();
-    const auto wait = std::max(std::chrono::milliseconds(0),
-                               std::chrono::ceil<std::chrono::milliseconds>(left));
+    const auto wait = std::max(std::chrono::milliseconds(0), std::chrono::ceil<std::chrono::milliseconds>(left));
     zmq::pollitem_t item{static_cast<void*>(impl_->server), 0, ZMQ_POLLIN, 0};
     if (zmq::poll(&item, 1, wait) <= 0 || (item.revents & ZMQ_POLLIN) == 0) {
       if (std::chrono::steady_clock::now() >= deadline) return answered;

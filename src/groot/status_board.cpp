@@ -21,8 +21,8 @@ void StatusBoard::on_transition(const bt::Transition& t) {
     bytes_[offset_by_uid_[t.uid]] = static_cast<char>(code);
   }
   if (!recording_) return;
-  const auto us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() -
-                                                                        recording_start_);
+  const auto us =
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - recording_start_);
   recorded_.push_back(encode_transition(static_cast<std::uint64_t>(us.count()), t.uid, status_code(t.current)));
   while (recorded_.size() > kMaxRecorded) recorded_.pop_front();
 }

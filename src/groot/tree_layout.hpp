@@ -11,9 +11,9 @@
 namespace c2f::groot {
 
 struct PictureNode {
-  std::string category;            ///< "Action", "Condition", "Control", "Decorator", "SubTree"
-  std::vector<std::string> lines;  ///< first the title (type, name), then one per port
-  std::vector<int> children;       ///< indices into the node list, in order
+  std::string category;                  ///< "Action", "Condition", "Control", "Decorator", "SubTree"
+  std::vector<std::string> lines;        ///< first the title (type, name), then one per port
+  std::vector<int> children;             ///< indices into the node list, in order
   std::optional<bt::NodeStatus> status;  ///< the trial's final status (--trial), if any
 };
 
@@ -28,9 +28,9 @@ struct TreeLayout {
 };
 
 struct LayoutMetrics {
-  double char_width_px = 7.2;   ///< the advance of one character of the monospace font
+  double char_width_px = 7.2;  ///< the advance of one character of the monospace font
   double line_height_px = 16.0;
-  double padding_px = 8.0;      ///< inside a box, around the text
+  double padding_px = 8.0;  ///< inside a box, around the text
   double sibling_gap_px = 16.0;
   double row_gap_px = 40.0;
   double margin_px = 20.0;

@@ -24,10 +24,16 @@ struct LegendItem {
 
 std::vector<LegendItem> legend(bool by_status) {
   if (by_status) {
-    return {{"not ticked (IDLE)", "#eeeeee"}, {"RUNNING (halted)", "#ffc107"}, {"SUCCESS", "#66bb6a"},
-            {"FAILURE", "#ef5350"}, {"SKIPPED", "#b0bec5"}};
+    return {{"not ticked (IDLE)", "#eeeeee"},
+            {"RUNNING (halted)", "#ffc107"},
+            {"SUCCESS", "#66bb6a"},
+            {"FAILURE", "#ef5350"},
+            {"SKIPPED", "#b0bec5"}};
   }
-  return {{"Control", "#cfe2ff"}, {"Decorator", "#e2d9f3"}, {"SubTree", "#dee2e6"}, {"Action", "#fff3cd"},
+  return {{"Control", "#cfe2ff"},
+          {"Decorator", "#e2d9f3"},
+          {"SubTree", "#dee2e6"},
+          {"Action", "#fff3cd"},
           {"Condition", "#d1e7dd"}};
 }
 
@@ -169,8 +175,10 @@ std::string tree_svg(const std::vector<PictureNode>& nodes, bool by_status) {
       const BoxPx& q = layout.boxes[static_cast<std::size_t>(c)];
       const double x0 = p.x + p.width / 2, y0 = p.y + p.height, x1 = q.x + q.width / 2, y1 = q.y;
       const double ym = (y0 + y1) / 2;
-      svg += fmt::format("<polyline points=\"{:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f}\" fill=\"none\" "
-                         "stroke=\"#555555\"/>\n", x0, y0, x0, ym, x1, ym, x1, y1);
+      svg += fmt::format(
+          "<polyline points=\"{:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f}\" fill=\"none\" "
+          "stroke=\"#555555\"/>\n",
+          x0, y0, x0, ym, x1, ym, x1, y1);
     }
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -178,8 +186,10 @@ std::string tree_svg(const std::vector<PictureNode>& nodes, bool by_status) {
     const PictureNode& n = nodes[i];
     svg += fmt::format("<g class=\"node\" data-category=\"{}\"{}>\n", n.category,
                        n.status ? fmt::format(" data-status=\"{}\"", bt::to_string(*n.status)) : std::string());
-    svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" rx=\"6\" fill=\"{}\" "
-                       "stroke=\"#333333\"/>\n", b.x, b.y, b.width, b.height, fill_colour(n, by_status));
+    svg += fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" rx=\"6\" fill=\"{}\" "
+        "stroke=\"#333333\"/>\n",
+        b.x, b.y, b.width, b.height, fill_colour(n, by_status));
     for (std::size_t k = 0; k < n.lines.size(); ++k) {
       svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\"{}>{}</text>\n", b.x + m.padding_px,
                          b.y + m.padding_px + m.line_height_px * (static_cast<double>(k) + 0.75),
@@ -190,9 +200,10 @@ std::string tree_svg(const std::vector<PictureNode>& nodes, bool by_status) {
   const double ly = layout.height + 6.0;
   for (std::size_t k = 0; k < items.size(); ++k) {
     const double lx = 20.0 + 150.0 * static_cast<double>(k);
-    svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"16\" height=\"16\" fill=\"{}\" stroke=\"#333333\"/>"
-                       "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n",
-                       lx, ly, items[k].colour, lx + 22, ly + 12, xml_escape(items[k].label));
+    svg += fmt::format(
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"16\" height=\"16\" fill=\"{}\" stroke=\"#333333\"/>"
+        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n",
+        lx, ly, items[k].colour, lx + 22, ly + 12, xml_escape(items[k].label));
   }
   svg += "</svg>\n";
   return svg;

@@ -28,8 +28,8 @@ std::string groot_tree_xml(const bt::Tree& tree, const bt::Factory& factory);
 struct TreeInstance {
   std::string id;
   std::string path;
-  const bt::TreeNode* node = nullptr;   ///< the SubTree node
-  const bt::TreeNode* root = nullptr;   ///< the instance's root node
+  const bt::TreeNode* node = nullptr;  ///< the SubTree node
+  const bt::TreeNode* root = nullptr;  ///< the instance's root node
 };
 
 /// The main tree first, then every SubTree instance in uid order.

@@ -1,7 +1,7 @@
 #include "perception/coarse_model.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "geometry/units.hpp"
@@ -10,16 +10,14 @@
 namespace c2f::perception {
 
 std::optional<cv::Mat> coarse_features(const cv::Mat& image, const geometry::PinholeIntrinsics& K,
-                                       double camera_height_m,
-                                       const SegmentationParams& segmentation) {
+                                       double camera_height_m, const SegmentationParams& segmentation) {
   const cv::Mat mask = segment_objects(image, segmentation);
   const std::optional<Blob> blob = select_blob(mask, segmentation);
   if (!blob) return std::nullopt;
 
   cv::Mat row(1, kCoarseFeatureCount, CV_32F);
   cv::Mat blob_only = cv::Mat::zeros(mask.size(), CV_8UC1);
-  cv::drawContours(blob_only, std::vector<std::vector<cv::Point>>{blob->contour}, 0,
-                   cv::Scalar(255), cv::FILLED);
+  cv::drawContours(blob_only, std::vector<std::vector<cv::Point>>{blob->contour}, 0, cv::Scalar(255), cv::FILLED);
   cv::Mat small;
   cv::resize(blob_only, small, cv::Size(kCoarseImageSide, kCoarseImageSide), 0, 0, cv::INTER_AREA);
   for (int i = 0; i < kCoarseImageSide * kCoarseImageSide; ++i) {
@@ -70,8 +68,7 @@ BottleneckTransform transform_from_output(const cv::Mat& row) {
 CoarseModel CoarseModel::load(const std::string& path, const std::string& kind) {
   MlpRegressor r = MlpRegressor::load(path, kind, kCoarseFeatureCount);
   if (r.output_size() != kCoarseOutputCount) {
-    throw ModelError(fmt::format("{}: corrupt model file (expected {} outputs)", path,
-                                 kCoarseOutputCount));
+    throw ModelError(fmt::format("{}: corrupt model file (expected {} outputs)", path, kCoarseOutputCount));
   }
   return CoarseModel(std::move(r));
 }

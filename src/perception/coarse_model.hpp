@@ -37,8 +37,7 @@ constexpr int kCoarseOutputCount = 5;
 /// (x/z, y/z), the same multiplied by the camera height, sqrt(area)/f, the rectangle's long and
 /// short sides / f, cos and sin of 4x its angle, whether it touches the border, and the height.
 std::optional<cv::Mat> coarse_features(const cv::Mat& image, const geometry::PinholeIntrinsics& K,
-                                       double camera_height_m,
-                                       const SegmentationParams& segmentation = {});
+                                       double camera_height_m, const SegmentationParams& segmentation = {});
 
 /// The training target row (1 x kCoarseOutputCount, CV_32F) for a transform, and back.
 cv::Mat coarse_label(const BottleneckTransform& transform);

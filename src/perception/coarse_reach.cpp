@@ -1,8 +1,8 @@
 #include "perception/coarse_reach.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "geometry/angles.hpp"
 #include "geometry/units.hpp"
@@ -22,8 +22,7 @@ const char* phase_name(CoarsePhase phase) {
   return "?";
 }
 
-std::optional<double> outline_height_from_two_views(double z1_m, double s1_px, double z2_m,
-                                                    double s2_px) {
+std::optional<double> outline_height_from_two_views(double z1_m, double s1_px, double z2_m, double s2_px) {
   if (!(s1_px > s2_px) || !(z2_m > z1_m) || !(s2_px > 0)) return std::nullopt;
   return (s1_px * z1_m - s2_px * z2_m) / (s1_px - s2_px);
 }
@@ -42,8 +41,8 @@ CoarseStep CoarseReachPlanner::fail(std::string reason) {
   return s;
 }
 
-geometry::Pose4 CoarseReachPlanner::apply(const geometry::Pose4& ee, const BottleneckTransform& t,
-                                          double gain, bool keep_height) const {
+geometry::Pose4 CoarseReachPlanner::apply(const geometry::Pose4& ee, const BottleneckTransform& t, double gain,
+                                          bool keep_height) const {
   double dx = gain * t.dx_m, dy = gain * t.dy_m, dz = keep_height ? 0.0 : gain * t.dz_m;
   const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
   if (length > params_.max_step_m) {
@@ -75,10 +74,11 @@ CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCal
     const double s2 = linear_size_px(*blob, params_.pixel_growth_px);
     const auto h = outline_height_from_two_views(z1, s1, camera_height_m, s2);
     if (!h || *h < -0.01 || *h > z1 - 0.01) {
-      return fail(fmt::format("height probe: the object's apparent size did not shrink with distance "
-                              "({:.1f} px at {:.0f} mm, {:.1f} px at {:.0f} mm{})",
-                              s1, geometry::m_to_mm(z1), s2, geometry::m_to_mm(camera_height_m),
-                              bottleneck_blob_->touches_border ? "; cut off by the image border" : ""));
+      return fail(
+          fmt::format("height probe: the object's apparent size did not shrink with distance "
+                      "({:.1f} px at {:.0f} mm, {:.1f} px at {:.0f} mm{})",
+                      s1, geometry::m_to_mm(z1), s2, geometry::m_to_mm(camera_height_m),
+                      bottleneck_blob_->touches_border ? "; cut off by the image border" : ""));
     }
     CoarseResult r;
     // A round outline may be a sphere's silhouette, which the disc model reads several percent
@@ -88,16 +88,15 @@ CoarseStep CoarseReachPlanner::step(const cv::Mat& image, const robot::CameraCal
             ? sphere_on_table_radius_m({{z1, s1}, {camera_height_m, s2}}, camera.intrinsics.fx_px)
             : std::nullopt;
     r.outline_height_m = sphere_r ? *sphere_r : std::max(0.0, *h);
-    r.object = locate_object(*bottleneck_blob_, camera, bottleneck_, r.outline_height_m,
-                             params_.pixel_growth_px);
+    r.object = locate_object(*bottleneck_blob_, camera, bottleneck_, r.outline_height_m, params_.pixel_growth_px);
     if (sphere_r) {
       r.object.length_m = r.object.width_m = 2 * *sphere_r;
       r.sphere = true;
     }
     // The bottleneck as measured: above the centre, at plane G, aligned with the rectangle.
     r.bottleneck = {r.object.pose.x_m, r.object.pose.y_m, bottleneck_.z_m,
-                    bottleneck_.r_rad + geometry::wrap_to_period(r.object.pose.theta_rad - bottleneck_.r_rad,
-                                                                 geometry::kPi / 2)};
+                    bottleneck_.r_rad +
+                        geometry::wrap_to_period(r.object.pose.theta_rad - bottleneck_.r_rad, geometry::kPi / 2)};
     r.f_steps = f_steps_;
     r.g_steps = g_steps_;
     result_ = r;

@@ -83,15 +83,13 @@ class CoarseReachPlanner {
       : f_(&f), g_(&g), params_(params) {}
 
   /// One iteration with the image taken at `ee` (the arm at rest there).
-  CoarseStep step(const cv::Mat& image, const robot::CameraCalibration& camera,
-                  const geometry::Pose4& ee);
+  CoarseStep step(const cv::Mat& image, const robot::CameraCalibration& camera, const geometry::Pose4& ee);
   const std::optional<CoarseResult>& result() const { return result_; }
   CoarsePhase phase() const { return phase_; }
 
  private:
   CoarseStep fail(std::string reason);
-  geometry::Pose4 apply(const geometry::Pose4& ee, const BottleneckTransform& t, double gain,
-                        bool keep_height) const;
+  geometry::Pose4 apply(const geometry::Pose4& ee, const BottleneckTransform& t, double gain, bool keep_height) const;
 
   const CoarseModel* f_;
   const CoarseModel* g_;
@@ -106,7 +104,6 @@ class CoarseReachPlanner {
 /// The height of an outline seen at two camera heights (camera z in the table frame) with
 /// apparent linear sizes s1, s2 (px): s1 (z1 - h) = s2 (z2 - h). nullopt when the sizes do not
 /// shrink with height.
-std::optional<double> outline_height_from_two_views(double z1_m, double s1_px, double z2_m,
-                                                    double s2_px);
+std::optional<double> outline_height_from_two_views(double z1_m, double s1_px, double z2_m, double s2_px);
 
 }  // namespace c2f::perception

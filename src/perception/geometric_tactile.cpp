@@ -13,8 +13,7 @@ cv::Point2d tactile_pixel_yz(int row, int col, int n, double dome_radius_m) {
 }
 
 void check_tactile_image(const cv::Mat& tactile) {
-  if (tactile.empty() || tactile.type() != CV_8UC1 || tactile.rows != tactile.cols ||
-      tactile.rows < 2) {
+  if (tactile.empty() || tactile.type() != CV_8UC1 || tactile.rows != tactile.cols || tactile.rows < 2) {
     throw std::invalid_argument("tactile image must be a non-empty square 8-bit single-channel image");
   }
 }
@@ -26,8 +25,7 @@ bool has_contact(const cv::Mat& tactile, int threshold) {
   return max_value > threshold;
 }
 
-ContactPose GeometricTactileEstimator::estimate(const cv::Mat& tactile,
-                                                const robot::TactileCalibration& calib) {
+ContactPose GeometricTactileEstimator::estimate(const cv::Mat& tactile, const robot::TactileCalibration& calib) {
   check_tactile_image(tactile);
   double max_value = 0;
   cv::Point peak;
@@ -56,8 +54,7 @@ ContactPose GeometricTactileEstimator::estimate(const cv::Mat& tactile,
     }
   }
   if (rows >= 6) {
-    const Eigen::Vector3d coeffs =
-        A.topRows(rows).colPivHouseholderQr().solve(b.head(rows));
+    const Eigen::Vector3d coeffs = A.topRows(rows).colPivHouseholderQr().solve(b.head(rows));
     pose.angle_rad = std::atan(-coeffs(1));
   } else {
     const double y_peak = tactile_pixel_yz(peak.y, peak.x, n, R).x;

@@ -1,8 +1,8 @@
 #include "perception/learned_tactile.hpp"
 
 #include <fmt/format.h>
-#include <opencv2/imgproc.hpp>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <vector>
 
@@ -14,8 +14,7 @@ namespace c2f::perception {
 cv::Mat tactile_features(const cv::Mat& tactile, const robot::TactileCalibration& calib) {
   check_tactile_image(tactile);
   cv::Mat small;
-  cv::resize(tactile, small, cv::Size(kTactileFeatureSide, kTactileFeatureSide), 0, 0,
-             cv::INTER_AREA);
+  cv::resize(tactile, small, cv::Size(kTactileFeatureSide, kTactileFeatureSide), 0, 0, cv::INTER_AREA);
   cv::Mat row(1, kTactileFeatureCount, CV_32F, cv::Scalar(0));
   for (int i = 0; i < kTactileFeatureSide * kTactileFeatureSide; ++i) {
     row.at<float>(0, i) = small.data[i] / 255.0f;
@@ -72,26 +71,33 @@ cv::Mat tactile_features(const cv::Mat& tactile, const robot::TactileCalibration
     for (const auto& [y, x] : surface) rms += (x - offset) * (x - offset), ++count;
     rms = std::sqrt(rms / count);
   }
-  const double patch[kTactilePatchFeatureCount] = {
-      max_value / 255.0, geometry::m_to_mm(g.depth_m), geometry::rad_to_deg(g.angle_rad),
-      peak_y, peak_z, cy, cz, area, syy / 100, szz / 100, syz / 100, rms,
-      geometry::rad_to_deg(std::asin(std::clamp(peak_y / geometry::m_to_mm(R), -1.0, 1.0)))};
+  const double patch[kTactilePatchFeatureCount] = {max_value / 255.0,
+                                                   geometry::m_to_mm(g.depth_m),
+                                                   geometry::rad_to_deg(g.angle_rad),
+                                                   peak_y,
+                                                   peak_z,
+                                                   cy,
+                                                   cz,
+                                                   area,
+                                                   syy / 100,
+                                                   szz / 100,
+                                                   syz / 100,
+                                                   rms,
+                                                   geometry::rad_to_deg(std::asin(
+                                                       std::clamp(peak_y / geometry::m_to_mm(R), -1.0, 1.0)))};
   const int base = kTactileFeatureSide * kTactileFeatureSide;
   for (int i = 0; i < kTactilePatchFeatureCount; ++i) row.at<float>(0, base + i) = static_cast<float>(patch[i]);
   return row;
 }
 
-LearnedTactileEstimator::LearnedTactileEstimator(const std::string& model_path,
-                                                 int contact_threshold)
-    : model_(MlpRegressor::load(model_path, kTactileModelKind, kTactileFeatureCount)),
-      threshold_(contact_threshold) {
+LearnedTactileEstimator::LearnedTactileEstimator(const std::string& model_path, int contact_threshold)
+    : model_(MlpRegressor::load(model_path, kTactileModelKind, kTactileFeatureCount)), threshold_(contact_threshold) {
   if (model_.output_size() != 2) {
     throw ModelError(fmt::format("{}: corrupt model file (expected 2 outputs)", model_path));
   }
 }
 
-ContactPose LearnedTactileEstimator::estimate(const cv::Mat& tactile,
-                                              const robot::TactileCalibration& calib) {
+ContactPose LearnedTactileEstimator::estimate(const cv::Mat& tactile, const robot::TactileCalibration& calib) {
   ContactPose pose;
   if (!has_contact(tactile, threshold_)) return pose;
   const cv::Mat y = model_.predict(tactile_features(tactile, calib));
@@ -105,8 +111,7 @@ std::unique_ptr<TactileEstimator> make_tactile_estimator(const std::string& name
                                                          const std::string& learned_model_path) {
   if (name == "geometric") return std::make_unique<GeometricTactileEstimator>();
   if (name == "learned") return std::make_unique<LearnedTactileEstimator>(learned_model_path);
-  throw std::invalid_argument(
-      fmt::format("unknown tactile estimator '{}' (expected 'learned' or 'geometric')", name));
+  throw std::invalid_argument(fmt::format("unknown tactile estimator '{}' (expected 'learned' or 'geometric')", name));
 }
 
 }  // namespace c2f::perception

@@ -29,10 +29,8 @@ cv::Mat tactile_features(const cv::Mat& tactile, const robot::TactileCalibration
 class LearnedTactileEstimator : public TactileEstimator {
  public:
   /// Loads the model; throws ModelError naming the file.
-  explicit LearnedTactileEstimator(const std::string& model_path,
-                                   int contact_threshold = kDefaultContactThreshold);
-  explicit LearnedTactileEstimator(MlpRegressor model,
-                                   int contact_threshold = kDefaultContactThreshold)
+  explicit LearnedTactileEstimator(const std::string& model_path, int contact_threshold = kDefaultContactThreshold);
+  explicit LearnedTactileEstimator(MlpRegressor model, int contact_threshold = kDefaultContactThreshold)
       : model_(std::move(model)), threshold_(contact_threshold) {}
 
   ContactPose estimate(const cv::Mat& tactile, const robot::TactileCalibration& calib) override;

@@ -9,14 +9,13 @@
 
 namespace c2f::perception {
 
-Eigen::Isometry3d camera_pose(const robot::CameraCalibration& camera,
-                              const geometry::Pose4& X_TableFlange) {
+Eigen::Isometry3d camera_pose(const robot::CameraCalibration& camera, const geometry::Pose4& X_TableFlange) {
   return geometry::to_isometry(X_TableFlange) * camera.X_FlangeCamera;
 }
 
 std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& camera,
-                                              const Eigen::Isometry3d& X_TableCamera,
-                                              const Eigen::Vector2d& uv, double plane_height_m) {
+                                              const Eigen::Isometry3d& X_TableCamera, const Eigen::Vector2d& uv,
+                                              double plane_height_m) {
   const Eigen::Vector3d ray_T = X_TableCamera.linear() * geometry::unproject(camera.intrinsics, uv, 1.0);
   const Eigen::Vector3d origin_T = X_TableCamera.translation();
   if (std::abs(ray_T.z()) < 1e-12) return std::nullopt;
@@ -26,8 +25,7 @@ std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& ca
 }
 
 ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration& camera,
-                                const geometry::Pose4& X_TableFlange, double top_height_m,
-                                double pixel_growth_px) {
+                                const geometry::Pose4& X_TableFlange, double top_height_m, double pixel_growth_px) {
   cv::RotatedRect rect = blob.rect;
   rect.size.width += static_cast<float>(pixel_growth_px);
   rect.size.height += static_cast<float>(pixel_growth_px);
@@ -37,8 +35,7 @@ ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration
   const Eigen::Isometry3d X_TableCamera = camera_pose(camera, X_TableFlange);
   std::array<Eigen::Vector2d, 4> corners_T;
   for (int i = 0; i < 4; ++i) {
-    const auto p = pixel_to_plane(camera, X_TableCamera, {corners_px[i].x, corners_px[i].y},
-                                  top_height_m);
+    const auto p = pixel_to_plane(camera, X_TableCamera, {corners_px[i].x, corners_px[i].y}, top_height_m);
     if (!p) {
       throw std::invalid_argument("locate_object: the camera is not above the object's top plane");
     }
@@ -46,8 +43,7 @@ ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration
   }
   // The position is the region's centroid (the object's centre for a prism seen from above,
   // unlike the bounding rectangle's centre for an irregular footprint).
-  const auto centroid_T = pixel_to_plane(camera, X_TableCamera,
-                                         {blob.centroid_px.x, blob.centroid_px.y}, top_height_m);
+  const auto centroid_T = pixel_to_plane(camera, X_TableCamera, {blob.centroid_px.x, blob.centroid_px.y}, top_height_m);
   if (!centroid_T) {
     throw std::invalid_argument("locate_object: the camera is not above the object's top plane");
   }
@@ -99,8 +95,7 @@ std::optional<double> estimate_top_height_m(const std::vector<ApparentSize>& vie
   return -intercept / slope;
 }
 
-std::optional<double> orientation_modulo_symmetry(double theta_rad,
-                                                  geometry::SymmetryPeriod period) {
+std::optional<double> orientation_modulo_symmetry(double theta_rad, geometry::SymmetryPeriod period) {
   if (!period) return std::nullopt;
   return geometry::wrap_to_period(theta_rad, *period);
 }

@@ -31,21 +31,20 @@ struct ObjectObservation {
 };
 
 /// The camera's pose in the table frame for the end effector at `X_TableFlange`.
-Eigen::Isometry3d camera_pose(const robot::CameraCalibration& camera,
-                              const geometry::Pose4& X_TableFlange);
+Eigen::Isometry3d camera_pose(const robot::CameraCalibration& camera, const geometry::Pose4& X_TableFlange);
 
 /// Where the ray through pixel `uv` meets the plane z = `plane_height_m` (table frame), or
 /// nullopt when it does not (ray parallel to or pointing away from the plane).
 std::optional<Eigen::Vector3d> pixel_to_plane(const robot::CameraCalibration& camera,
-                                              const Eigen::Isometry3d& X_TableCamera,
-                                              const Eigen::Vector2d& uv, double plane_height_m);
+                                              const Eigen::Isometry3d& X_TableCamera, const Eigen::Vector2d& uv,
+                                              double plane_height_m);
 
 /// The blob seen on the plane z = `top_height_m`, with its face count (count_faces on the
 /// contour) and the orientation in the catalogue's frame. The contour runs through boundary pixel
 /// centres, so `pixel_growth_px` is added to the rectangle's sides to recover the region's full
 /// extent: +1 for an ideal (area-sampling) camera; a renderer that fills every pixel its polygon
-/// touches needs about -1 (the coarse model file stores the value calibrated on its data). Throws std::invalid_argument when a corner does
-/// not reach the plane (the camera is below the top).
+/// touches needs about -1 (the coarse model file stores the value calibrated on its data). Throws std::invalid_argument
+/// when a corner does not reach the plane (the camera is below the top).
 ObjectObservation locate_object(const Blob& blob, const robot::CameraCalibration& camera,
                                 const geometry::Pose4& X_TableFlange, double top_height_m,
                                 double pixel_growth_px = 1.0);

@@ -1,7 +1,7 @@
 #include "perception/mlp_regressor.hpp"
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 
 #include "perception/model_error.hpp"
 
@@ -45,10 +45,8 @@ cv::Mat with_bias(const cv::Mat& x) {
 
 }  // namespace
 
-MlpRegressor MlpRegressor::train(const cv::Mat& inputs, const cv::Mat& outputs,
-                                 const MlpTrainParams& params) {
-  CV_Assert(inputs.type() == CV_32F && outputs.type() == CV_32F && inputs.rows == outputs.rows &&
-            inputs.rows > 0);
+MlpRegressor MlpRegressor::train(const cv::Mat& inputs, const cv::Mat& outputs, const MlpTrainParams& params) {
+  CV_Assert(inputs.type() == CV_32F && outputs.type() == CV_32F && inputs.rows == outputs.rows && inputs.rows > 0);
   MlpRegressor r;
   column_stats(inputs, r.input_mean_, r.input_scale_);
   column_stats(outputs, r.output_mean_, r.output_scale_);
@@ -98,8 +96,7 @@ cv::Mat MlpRegressor::predict(const cv::Mat& inputs) const {
   cv::Mat residual;
   mlp_->predict(x, residual);
   const cv::Mat y =
-      with_bias(x) * linear_ +
-      residual.mul(cv::repeat(residual_scale_ * kResidualUnit, residual.rows, 1));
+      with_bias(x) * linear_ + residual.mul(cv::repeat(residual_scale_ * kResidualUnit, residual.rows, 1));
   return y.mul(cv::repeat(output_scale_, y.rows, 1)) + cv::repeat(output_mean_, y.rows, 1);
 }
 
@@ -111,10 +108,12 @@ void MlpRegressor::save(const std::string& path, const std::string& kind) const 
     fs << "input_mean" << input_mean_ << "input_scale" << input_scale_;
     fs << "output_mean" << output_mean_ << "output_scale" << output_scale_;
     fs << "linear" << linear_ << "residual_scale" << residual_scale_;
-    fs << "metadata" << "{";
+    fs << "metadata"
+       << "{";
     for (const auto& [key, value] : metadata_) fs << key << value;
     fs << "}";
-    fs << "mlp" << "{";
+    fs << "mlp"
+       << "{";
     mlp_->write(fs);
     fs << "}";
   } catch (const cv::Exception& e) {
@@ -155,16 +154,14 @@ MlpRegressor MlpRegressor::load(const std::string& path, const std::string& kind
   const cv::Mat layers = r.mlp_->getLayerSizes();
   const bool shapes_ok =
       r.input_mean_.type() == CV_32F && r.input_mean_.cols == input_size &&
-      r.input_scale_.size() == r.input_mean_.size() && r.output_mean_.type() == CV_32F &&
-      r.output_mean_.cols > 0 && r.output_scale_.size() == r.output_mean_.size() &&
-      r.linear_.type() == CV_32F && r.linear_.rows == input_size + 1 &&
-      r.linear_.cols == r.output_mean_.cols && r.residual_scale_.size() == r.output_mean_.size() &&
-      layers.total() >= 2 && layers.at<int>(0) == input_size &&
-      layers.at<int>(static_cast<int>(layers.total()) - 1) == r.output_mean_.cols &&
-      r.mlp_->isTrained();
+      r.input_scale_.size() == r.input_mean_.size() && r.output_mean_.type() == CV_32F && r.output_mean_.cols > 0 &&
+      r.output_scale_.size() == r.output_mean_.size() && r.linear_.type() == CV_32F &&
+      r.linear_.rows == input_size + 1 && r.linear_.cols == r.output_mean_.cols &&
+      r.residual_scale_.size() == r.output_mean_.size() && layers.total() >= 2 && layers.at<int>(0) == input_size &&
+      layers.at<int>(static_cast<int>(layers.total()) - 1) == r.output_mean_.cols && r.mlp_->isTrained();
   if (!shapes_ok) {
-    throw ModelError(fmt::format("{}: corrupt model file (expected a '{}' model with {} inputs)",
-                                 path, kind, input_size));
+    throw ModelError(
+        fmt::format("{}: corrupt model file (expected a '{}' model with {} inputs)", path, kind, input_size));
   }
   return r;
 }

@@ -1,10 +1,10 @@
 #pragma once
 // A multi-layer perceptron regressor (cv::ml::ANN_MLP) with its input and output normalisation,
 // saved to and loaded from one OpenCV FileStorage file (.yml).
-#include <opencv2/core.hpp>
-#include <opencv2/ml.hpp>
 #include <cstdint>
 #include <map>
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
 #include <string>
 #include <vector>
 
@@ -26,8 +26,7 @@ class MlpRegressor {
  public:
   /// Trains on rows of `inputs` (CV_32F, one sample a row) → rows of `outputs` (CV_32F).
   /// Inputs and outputs are standardised (mean 0, std 1 per column) inside.
-  static MlpRegressor train(const cv::Mat& inputs, const cv::Mat& outputs,
-                            const MlpTrainParams& params);
+  static MlpRegressor train(const cv::Mat& inputs, const cv::Mat& outputs, const MlpTrainParams& params);
 
   /// Loads `path`, checking that it holds a model of `kind` with `input_size` inputs.
   /// Throws ModelError naming the file when it is missing, corrupt or of another kind.

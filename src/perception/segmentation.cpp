@@ -51,8 +51,8 @@ cv::Mat segment_objects(const cv::Mat& image, const SegmentationParams& params) 
   }
   if (border_foreground_fraction(mask) > 0.5) cv::bitwise_not(mask, mask);
   if (params.morph_kernel_px > 1) {
-    const cv::Mat kernel = cv::getStructuringElement(
-        cv::MORPH_RECT, cv::Size(params.morph_kernel_px, params.morph_kernel_px));
+    const cv::Mat kernel =
+        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(params.morph_kernel_px, params.morph_kernel_px));
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
     cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
   }

@@ -76,8 +76,7 @@ double regularized_incomplete_beta(double x, double a, double b) {
   }
   if (x == 0.0 || x == 1.0) return x;
   // Prefactor x^a (1 − x)^b / (a B(a, b)), in logs.
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                           b * std::log1p(-x);
+  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(log_front);
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_continued_fraction(x, a, b) / a;
   // Symmetry I_x(a, b) = 1 − I_{1−x}(b, a), where the fraction converges fast.

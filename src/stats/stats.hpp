@@ -20,10 +20,10 @@ MeanStd mean_std(std::span<const double> values);
 int display_decimals(const MeanStd& value);
 
 struct WelchResult {
-  double t = 0.0;             ///< (mean_a − mean_b) / sqrt(var_a/n_a + var_b/n_b)
-  double dof = 0.0;           ///< Welch–Satterthwaite degrees of freedom
-  double p_two_sided = 1.0;   ///< P(|T| ≥ |t|)
-  double p_a_greater = 1.0;   ///< one-sided P(T ≥ t): small when mean_a > mean_b
+  double t = 0.0;            ///< (mean_a − mean_b) / sqrt(var_a/n_a + var_b/n_b)
+  double dof = 0.0;          ///< Welch–Satterthwaite degrees of freedom
+  double p_two_sided = 1.0;  ///< P(|T| ≥ |t|)
+  double p_a_greater = 1.0;  ///< one-sided P(T ≥ t): small when mean_a > mean_b
 };
 /// Welch's unequal-variance t-test of a against b. nullopt when undefined: fewer than two
 /// values in either sample, or both variances zero.

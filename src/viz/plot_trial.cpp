@@ -58,8 +58,7 @@ std::string fit_text(const std::string& text, int width_px, double scale) {
   int baseline = 0;
   if (cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width <= width_px) return text;
   std::string cut = text;
-  while (!cut.empty() &&
-         cv::getTextSize(cut + "...", cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width > width_px) {
+  while (!cut.empty() && cv::getTextSize(cut + "...", cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width > width_px) {
     cut.pop_back();
   }
   return cut + "...";
@@ -101,10 +100,12 @@ struct Track {
 
 std::vector<Track> tracks_of(const TrialRow& trial, const std::vector<ObjectResult>& objects) {
   if (objects.empty()) {
-    return {Track{trial.info.object, trial.info.outline_mm, trial.info.initial, trial.info.target, trial.result.final_pose, std::nullopt}};
+    return {Track{trial.info.object, trial.info.outline_mm, trial.info.initial, trial.info.target,
+                  trial.result.final_pose, std::nullopt}};
   }
   std::vector<Track> tracks;
-  for (const ObjectResult& o : objects) tracks.push_back({o.name, o.outline_mm, o.initial, o.target, o.final_pose, o.index});
+  for (const ObjectResult& o : objects)
+    tracks.push_back({o.name, o.outline_mm, o.initial, o.target, o.final_pose, o.index});
   return tracks;
 }
 
@@ -215,8 +216,8 @@ std::string error_text(const TrialResult& result) {
 
 std::pair<std::string, std::string> trial_title(const TrialRow& trial) {
   const TrialStatus status = trial.result.status;
-  std::string title = fmt::format("run {} trial {} (id {}): {}, {}: {}", trial.run_id, trial.info.trial_index,
-                                  trial.id, trial.info.object, trial.info.method, to_string(status));
+  std::string title = fmt::format("run {} trial {} (id {}): {}, {}: {}", trial.run_id, trial.info.trial_index, trial.id,
+                                  trial.info.object, trial.info.method, to_string(status));
   std::string detail = status == TrialStatus::kSuccess ? std::string() : trial.result.reason;
   return {std::move(title), std::move(detail)};
 }
@@ -306,11 +307,15 @@ cv::Mat render_trial(const TrialRow& trial, const std::vector<Sample>& samples, 
   const int swatch_px = std::max(10, size_px / 30);
   const int first_row_y = size_px - footer_px(size_px) + line_height_px - 2;
   draw_legend(image,
-              {{stage_colour(1), "sensor, stage 1"}, {stage_colour(2), "stage 2"}, {stage_colour(3), "stage 3"},
+              {{stage_colour(1), "sensor, stage 1"},
+               {stage_colour(2), "stage 2"},
+               {stage_colour(3), "stage 3"},
                {kPathGrey, "other"}},
               {6, first_row_y}, legend_scale, swatch_px);
   draw_legend(image,
-              {{kTargetColour, "target", 2}, {kInitialGrey, "start", 1}, {kBlack, "final", 2},
+              {{kTargetColour, "target", 2},
+               {kInitialGrey, "start", 1},
+               {kBlack, "final", 2},
                {kGridGrey, fmt::format("grid {:.0f} mm", grid_step_mm(view)), 1}},
               {6, first_row_y + line_height_px}, legend_scale, swatch_px);
   return image;
@@ -321,7 +326,8 @@ cv::Mat render_grid(Database& database, std::int64_t run_id, std::optional<std::
   filter.run_id = run_id;
   std::vector<TrialRow> trials = list_trials(database, filter);
   if (!method) {
-    const bool has_multi = std::any_of(trials.begin(), trials.end(), [](const TrialRow& t) { return t.info.method == "multi"; });
+    const bool has_multi =
+        std::any_of(trials.begin(), trials.end(), [](const TrialRow& t) { return t.info.method == "multi"; });
     if (has_multi) method = "multi";
   }
   if (method) {
@@ -344,9 +350,9 @@ cv::Mat render_grid(Database& database, std::int64_t run_id, std::optional<std::
       objects.push_back(trial.info.object);
     }
     const int occurrence = occurrences[trial.info.object]++;
-    const std::pair<int, int> key = trial.info.position_index
-                                        ? std::pair{*trial.info.position_index, trial.info.orientation_index.value_or(0)}
-                                        : std::pair{1000 + occurrence, 0};
+    const std::pair<int, int> key =
+        trial.info.position_index ? std::pair{*trial.info.position_index, trial.info.orientation_index.value_or(0)}
+                                  : std::pair{1000 + occurrence, 0};
     keys.insert(key);
     cells.try_emplace({trial.info.object, key}, &trial);
   }
@@ -362,9 +368,9 @@ cv::Mat render_grid(Database& database, std::int64_t run_id, std::optional<std::
   const double font_scale = cell_px / 600.0;
   const auto successes = std::count_if(trials.begin(), trials.end(),
                                        [](const TrialRow& t) { return t.result.status == TrialStatus::kSuccess; });
-  const std::string title = fmt::format("run {}{}: {} trials, {} successful (rows: objects, columns: initial poses)",
-                                        run_id, method ? fmt::format(", method {}", *method) : "", trials.size(),
-                                        successes);
+  const std::string title =
+      fmt::format("run {}{}: {} trials, {} successful (rows: objects, columns: initial poses)", run_id,
+                  method ? fmt::format(", method {}", *method) : "", trials.size(), successes);
   cv::putText(grid, fit_text(title, grid.cols - 12, font_scale * 1.2), {6, title_px - 8}, cv::FONT_HERSHEY_SIMPLEX,
               font_scale * 1.2, kBlack, 1, cv::LINE_AA);
   for (std::size_t c = 0; c < columns.size(); ++c) {

@@ -27,7 +27,8 @@ struct Interval {
 std::string fit_label(const std::string& text, int width_px, double font_scale) {
   std::string label = text;
   int baseline = 0;
-  while (label.size() > 4 && cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font_scale, 1, &baseline).width > width_px) {
+  while (label.size() > 4 &&
+         cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font_scale, 1, &baseline).width > width_px) {
     label = "..." + label.substr(std::min(label.size(), std::size_t{4}));
   }
   return label;
@@ -106,8 +107,8 @@ cv::Mat render_timeline(const std::vector<TransitionRow>& transitions, double en
   for (std::size_t r = 0; r < paths.size(); ++r) {
     const int top = kHeaderPx + static_cast<int>(r) * kRowPx;
     if (r % 2 == 1) cv::rectangle(image, cv::Rect(0, top, width_px, kRowPx), cv::Scalar(246, 246, 246), cv::FILLED);
-    cv::putText(image, fit_label(paths[r], label_px - 8, kFont), {6, top + 13}, cv::FONT_HERSHEY_SIMPLEX, kFont,
-                kBlack, 1, cv::LINE_AA);
+    cv::putText(image, fit_label(paths[r], label_px - 8, kFont), {6, top + 13}, cv::FONT_HERSHEY_SIMPLEX, kFont, kBlack,
+                1, cv::LINE_AA);
   }
   // Time axis with ~10 ticks at a round step.
   const int axis_y = height - kAxisPx + 4;
@@ -135,8 +136,7 @@ cv::Mat render_timeline(const std::vector<TransitionRow>& transitions, double en
       cv::rectangle(image, cv::Rect(x0, top + 3, x1 - x0, kRowPx - 6), status_colour(interval.status), cv::FILLED);
     }
   }
-  cv::putText(image, "simulated time (s)", {6, axis_y + 17}, cv::FONT_HERSHEY_SIMPLEX, kFont, kBlack, 1,
-              cv::LINE_AA);
+  cv::putText(image, "simulated time (s)", {6, axis_y + 17}, cv::FONT_HERSHEY_SIMPLEX, kFont, kBlack, 1, cv::LINE_AA);
   return image;
 }
 

@@ -1,10 +1,10 @@
 #include "cli_test_util.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace c2f::app::testing {
 namespace {
@@ -12,8 +12,10 @@ namespace {
 std::string quote(const std::string& s) {
   std::string q(1, '\'');
   for (char c : s) {
-    if (c == '\'') q.append("'\\''");
-    else q.push_back(c);
+    if (c == '\'')
+      q.append("'\\''");
+    else
+      q.push_back(c);
   }
   q.push_back('\'');
   return q;

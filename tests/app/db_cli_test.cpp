@@ -103,11 +103,10 @@ TEST_F(DbCli, Pictures) {
 }
 
 TEST_F(DbCli, NoSuchRunExitsTwo) {
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"trials", "--run", "999"},
-        std::vector<std::string>{"summary", "--table", "2", "--run", "999"},
-        std::vector<std::string>{"summary", "--table", "3", "--run", "999"},
-        std::vector<std::string>{"export", "--run", "999"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"trials", "--run", "999"},
+                                               std::vector<std::string>{"summary", "--table", "2", "--run", "999"},
+                                               std::vector<std::string>{"summary", "--table", "3", "--run", "999"},
+                                               std::vector<std::string>{"export", "--run", "999"}}) {
     std::vector<std::string> with_db = args;
     with_db.insert(with_db.end(), {"--db", path_});
     const Outcome outcome = run_db(with_db);
@@ -168,9 +167,9 @@ TEST_F(DbCli, CorruptedDatabaseExitsTwo) {
   ASSERT_GT(bytes.size(), 8192u);
   for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 131) & 0xff);
   { std::ofstream(path_, std::ios::binary | std::ios::trunc) << bytes; }
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"trials"}, std::vector<std::string>{"runs"},
-                                               std::vector<std::string>{"summary", "--table", "3"},
-                                               std::vector<std::string>{"show", "1"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"trials"}, std::vector<std::string>{"runs"},
+        std::vector<std::string>{"summary", "--table", "3"}, std::vector<std::string>{"show", "1"}}) {
     std::vector<std::string> with_db = args;
     with_db.insert(with_db.end(), {"--db", path_});
     const Outcome outcome = run_db(with_db);

@@ -16,7 +16,6 @@ namespace {
 
 using db::testing::ScratchDir;
 
-
 /// `c2f db merge` in-process, as main.cpp runs it: the exit code and stdout.
 std::pair<int, std::string> run_merge(std::vector<std::string> args) {
   CLI::App app{"c2f"};

@@ -1,10 +1,10 @@
 // The executor loop: ticks, clock, between-ticks hook, tick budget, halting.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <thread>
-#include <chrono>
 #include <vector>
 
 #include "app/executor.hpp"
@@ -63,8 +63,9 @@ TEST(Executor, TickBudgetHaltsARunningTree) {
 // executor ticks again at once, neither calling the hook nor advancing the clock, and counts
 // every tick as BT.CPP's tickExactlyOnce loop does.
 TEST(Executor, WakeUpTicksAtOnceWithoutAdvancingTheClock) {
-  Fixture f("<Sequence><Repeat num_cycles=\"3\"><AlwaysSuccess/></Repeat><Scripted statuses=\"RUNNING;SUCCESS\"/>"
-            "</Sequence>");
+  Fixture f(
+      "<Sequence><Repeat num_cycles=\"3\"><AlwaysSuccess/></Repeat><Scripted statuses=\"RUNNING;SUCCESS\"/>"
+      "</Sequence>");
   ExecutorOptions options;
   options.tick_period_s = 0.05;
   Executor executor(*f.tree, f.clock, options);
@@ -72,9 +73,9 @@ TEST(Executor, WakeUpTicksAtOnceWithoutAdvancingTheClock) {
   executor.set_between_ticks([&](double) { ++hook_calls; });
   const ExecutionResult r = executor.run();
   EXPECT_EQ(r.status, bt::NodeStatus::kSuccess);
-  EXPECT_EQ(r.ticks, 4);          // 2 wake-up ticks inside Repeat, then Scripted RUNNING, SUCCESS
+  EXPECT_EQ(r.ticks, 4);  // 2 wake-up ticks inside Repeat, then Scripted RUNNING, SUCCESS
   EXPECT_EQ(r.wake_up_ticks, 2);
-  EXPECT_EQ(hook_calls, 1);       // only between the RUNNING tick and the last one
+  EXPECT_EQ(hook_calls, 1);  // only between the RUNNING tick and the last one
   EXPECT_NEAR(r.end_time_s, 0.05, 1e-12);
 }
 

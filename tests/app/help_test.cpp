@@ -70,9 +70,9 @@ TEST(Help, NodesMarkdownIsAReferencePage) {
   const CommandResult r = run_c2f({"nodes", "--markdown"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("# Node types\n", 0), 0u) << r.out.substr(0, 200);
-  for (const char* part : {"## Built-in nodes", "### Controls", "#### Sequence\n", "#### Repeat\n",
-                           "| `num_cycles` | input | int | required |", "## Project nodes (skills)",
-                           "#### PushStage1\n"}) {
+  for (const char* part :
+       {"## Built-in nodes", "### Controls", "#### Sequence\n", "#### Repeat\n",
+        "| `num_cycles` | input | int | required |", "## Project nodes (skills)", "#### PushStage1\n"}) {
     EXPECT_TRUE(contains(r.out, part)) << part;
   }
   EXPECT_EQ(run_c2f({"nodes", "--markdown", "--xml"}).exit_code, 2);

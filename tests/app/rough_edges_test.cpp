@@ -54,14 +54,14 @@ TEST(RoughEdges, NegativeSeedIsRefusedByEveryCommand) {
   TempDir dir;
   const std::string tree = dir.write("t.xml", main_tree("    <AlwaysSuccess/>"));
   const std::string db = (dir.path() / "x.db").string();
-  const std::vector<std::vector<std::string>> commands{
-      {"run", tree, "--backend", "sim", "--scene", kScene, "--db", db},
-      {"demo", "--db", db},
-      {"experiment", "fine", "--db", db},
-      {"scene", kScene},
-      {"collect", "coarse", "--out", (dir.path() / "d.yml.gz").string()},
-      {"train", "coarse", "--out-dir", dir.path().string()},
-      {"eval", "coarse"}};
+  const std::vector<std::vector<std::string>> commands{{"run", tree, "--backend", "sim", "--scene", kScene, "--db", db},
+                                                       {"demo", "--db", db},
+                                                       {"experiment", "fine", "--db", db},
+                                                       {"scene", kScene},
+                                                       {"collect", "coarse", "--out",
+                                                        (dir.path() / "d.yml.gz").string()},
+                                                       {"train", "coarse", "--out-dir", dir.path().string()},
+                                                       {"eval", "coarse"}};
   for (std::vector<std::string> args : commands) {
     args.insert(args.end(), {"--seed", "-1"});
     const CommandResult r = run_c2f(args);

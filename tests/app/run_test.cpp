@@ -38,12 +38,16 @@ TEST(Run, SequenceWithScriptedActionGivesTheFullTrace) {
   EXPECT_EQ(j.at("status"), "SUCCESS");
   EXPECT_EQ(j.at("ticks"), 2);
   const std::vector<std::vector<std::string>> expected = {
-      {"Main/seq", "IDLE", "RUNNING"},     {"Main/seq/act", "IDLE", "RUNNING"},
-      {"Main/seq/act", "RUNNING", "SUCCESS"}, {"Main/seq/done", "IDLE", "SUCCESS"},
+      {"Main/seq", "IDLE", "RUNNING"},
+      {"Main/seq/act", "IDLE", "RUNNING"},
+      {"Main/seq/act", "RUNNING", "SUCCESS"},
+      {"Main/seq/done", "IDLE", "SUCCESS"},
       // BT.CPP SequenceNode resets its children when it completes, then the root is reset by
       // tickExactlyOnce: every transition back to IDLE is reported.
-      {"Main/seq/act", "SUCCESS", "IDLE"},  {"Main/seq/done", "SUCCESS", "IDLE"},
-      {"Main/seq", "RUNNING", "SUCCESS"},   {"Main/seq", "SUCCESS", "IDLE"}};
+      {"Main/seq/act", "SUCCESS", "IDLE"},
+      {"Main/seq/done", "SUCCESS", "IDLE"},
+      {"Main/seq", "RUNNING", "SUCCESS"},
+      {"Main/seq", "SUCCESS", "IDLE"}};
   EXPECT_EQ(steps(j), expected);
   // Times: first tick at 0, second after one 20 ms period.
   EXPECT_DOUBLE_EQ(j.at("transitions")[0][0].get<double>(), 0.0);
@@ -68,7 +72,8 @@ TEST(Run, MaxTicksStopsARunningTreeAndHaltsIt) {
   const json j = run_json({"run", tree, "--backend", "none", "--json", "--max-ticks", "5"}, 1);
   EXPECT_EQ(j.at("status"), "RUNNING");
   EXPECT_EQ(j.at("ticks"), 5);
-  const std::vector<std::vector<std::string>> expected = {{"Main/act", "IDLE", "RUNNING"}, {"Main/act", "RUNNING", "IDLE"}};
+  const std::vector<std::vector<std::string>> expected = {{"Main/act", "IDLE", "RUNNING"},
+                                                          {"Main/act", "RUNNING", "IDLE"}};
   EXPECT_EQ(steps(j), expected);  // the halt at the end is reported too
   const CommandResult text = run_c2f({"run", tree, "--backend", "none", "--max-ticks", "3"});
   EXPECT_EQ(text.exit_code, 1);
@@ -83,16 +88,20 @@ TEST(Run, SetWritesRootBlackboardEntriesBeforeTheFirstTick) {
         <AlwaysSuccess/>
       </Repeat>
     </Sequence>)"));
-  json j = run_json({"run", tree, "--backend", "none", "--json", "--set", "count=3", "--set", "name=box", "--set", "n=2"}, 0);
+  json j =
+      run_json({"run", tree, "--backend", "none", "--json", "--set", "count=3", "--set", "name=box", "--set", "n=2"},
+               0);
   EXPECT_EQ(j.at("status"), "SUCCESS");
-  j = run_json({"run", tree, "--backend", "none", "--json", "--set", "count=4", "--set", "name=box", "--set", "n=2"}, 1);
+  j = run_json({"run", tree, "--backend", "none", "--json", "--set", "count=4", "--set", "name=box", "--set", "n=2"},
+               1);
   EXPECT_EQ(j.at("status"), "FAILURE");
 }
 
 TEST(Run, BadInputExitsWithTwo) {
   TempDir dir;
   const std::string good = dir.write("good.xml", main_tree("    <AlwaysSuccess/>"));
-  const std::string typed = dir.write("typed.xml", main_tree("    <Repeat num_cycles=\"{n}\">\n      <AlwaysSuccess/>\n    </Repeat>"));
+  const std::string typed =
+      dir.write("typed.xml", main_tree("    <Repeat num_cycles=\"{n}\">\n      <AlwaysSuccess/>\n    </Repeat>"));
   const std::string broken = dir.write("broken.xml", main_tree("    <AlwaysSucess/>"));
   CommandResult r = run_c2f({"run", broken, "--backend", "none"});
   EXPECT_EQ(r.exit_code, 2);
@@ -134,7 +143,8 @@ TEST(Run, VerboseLogsEveryTransition) {
 }
 
 TEST(Run, HelloExampleSucceeds) {
-  const json j = run_json({"run", std::string(C2F_SOURCE_DIR) + "/trees/examples/hello.xml", "--backend", "none", "--json"}, 0);
+  const json j =
+      run_json({"run", std::string(C2F_SOURCE_DIR) + "/trees/examples/hello.xml", "--backend", "none", "--json"}, 0);
   EXPECT_EQ(j.at("status"), "SUCCESS");
   EXPECT_GT(j.at("ticks").get<int>(), 3);
 }

@@ -6,7 +6,8 @@
 namespace c2f::app {
 namespace {
 
-nodes::SkillEventRecord event(double time_s, const std::string& path, const std::string& skill, const std::string& kind) {
+nodes::SkillEventRecord event(double time_s, const std::string& path, const std::string& skill,
+                              const std::string& kind) {
   return {time_s, path, skill, kind, kind == "failure" ? "lost contact" : ""};
 }
 

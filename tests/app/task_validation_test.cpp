@@ -23,20 +23,25 @@ std::string scene_xml(const std::string& objects, const std::string& targets) {
 const char* kObjects =
     "  <Object name=\"box\" type=\"long_box\" x_mm=\"260\" y_mm=\"-80\" theta_deg=\"0\"/>\n"
     "  <Object name=\"can\" type=\"can\" x_mm=\"260\" y_mm=\"80\" theta_deg=\"0\"/>\n";
-const char* kTargets = "  <Target name=\"box_target\" pose=\"360;-80;0\"/>\n  <Target name=\"can_target\" pose=\"360;80;0\"/>\n";
+const char* kTargets =
+    "  <Target name=\"box_target\" pose=\"360;-80;0\"/>\n  <Target name=\"can_target\" pose=\"360;80;0\"/>\n";
 
 /// Two PushObject subtrees (lines 4 and 5), the can's goal mapped to `can_goal`.
 std::string tree_xml(const std::string& can_goal = "{can_target}") {
   return "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
          "  <BehaviorTree ID=\"Main\">\n"
          "    <Sequence>\n"
-         "      <SubTree ID=\"PushObject\" name=\"PushBox\" near=\"260;-80\" look=\"250;-80;250;0\" goal=\"{box_target}\"/>\n"
-         "      <SubTree ID=\"PushObject\" name=\"PushCan\" near=\"260;80\" look=\"250;80;250;0\" goal=\"" + can_goal + "\"/>\n"
+         "      <SubTree ID=\"PushObject\" name=\"PushBox\" near=\"260;-80\" look=\"250;-80;250;0\" "
+         "goal=\"{box_target}\"/>\n"
+         "      <SubTree ID=\"PushObject\" name=\"PushCan\" near=\"260;80\" look=\"250;80;250;0\" goal=\"" +
+         can_goal +
+         "\"/>\n"
          "    </Sequence>\n"
          "  </BehaviorTree>\n"
          "  <BehaviorTree ID=\"PushObject\">\n"
          "    <Sequence>\n"
-         "      <CoarseReach near=\"{near}\" look_from=\"{look}\" object_pose=\"{object_pose}\" object_size=\"{object_size}\"/>\n"
+         "      <CoarseReach near=\"{near}\" look_from=\"{look}\" object_pose=\"{object_pose}\" "
+         "object_size=\"{object_size}\"/>\n"
          "      <InitialPushPose object_pose=\"{object_pose}\" object_size=\"{object_size}\" target=\"{goal}\"/>\n"
          "      <SingleStagePush target=\"{goal}\"/>\n"
          "    </Sequence>\n"
@@ -79,7 +84,8 @@ TEST(ValidateTask, TheIssuesThreeMistakesAreRefusedBeforeTheArmMoves) {
   const std::string off_table =
       "  <Object name=\"box\" type=\"long_box\" x_mm=\"260\" y_mm=\"-80\" theta_deg=\"0\"/>\n"
       "  <Object name=\"can\" type=\"can\" x_mm=\"260\" y_mm=\"400\" theta_deg=\"0\"/>\n";
-  const std::string inner_reach = "  <Target name=\"box_target\" pose=\"360;-80;0\"/>\n  <Target name=\"can_target\" pose=\"120;60;0\"/>\n";
+  const std::string inner_reach =
+      "  <Target name=\"box_target\" pose=\"360;-80;0\"/>\n  <Target name=\"can_target\" pose=\"120;60;0\"/>\n";
   const Mistake cases[] = {
       {"off_table", scene_xml(off_table, kTargets), tree_xml(), "scene:6", "object 'can' lies off the table", "y"},
       {"unset_key", scene_xml(kObjects, kTargets), tree_xml("{can_goal}"), "tree:5",

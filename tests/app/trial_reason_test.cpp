@@ -18,7 +18,8 @@ TEST(TrialReason, AFaultNamesTheSkillItStopped) {
   EXPECT_EQ(trial_reason("", fault, ended(bt::NodeStatus::kFailure), "PushStage2: robot fault: " + fault),
             "PushStage2: robot fault: " + fault);
   // No skill saw it (it came between skills): the fault alone.
-  EXPECT_EQ(trial_reason("", fault, ended(bt::NodeStatus::kFailure), "PushStage1: earlier, unrelated"), "fault: " + fault);
+  EXPECT_EQ(trial_reason("", fault, ended(bt::NodeStatus::kFailure), "PushStage1: earlier, unrelated"),
+            "fault: " + fault);
 }
 
 TEST(TrialReason, ErrorThenSkillThenTickLimit) {

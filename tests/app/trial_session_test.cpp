@@ -50,7 +50,8 @@ TEST_F(SessionFixture, TheContextIsTheBackendsAndTheClockStartsAtTheRobotsTime) 
 TEST_F(SessionFixture, ASuccessRunsTheHookBetweenTicks) {
   load("<Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/>");
   int hooks = 0;
-  const SessionResult r = session.run(options(), [&](double) { ++hooks; }, "t.xml");
+  const SessionResult r = session.run(
+      options(), [&](double) { ++hooks; }, "t.xml");
   EXPECT_EQ(r.execution.status, bt::NodeStatus::kSuccess);
   EXPECT_EQ(r.execution.ticks, 3);
   EXPECT_EQ(hooks, 2);
@@ -65,14 +66,16 @@ TEST_F(SessionFixture, AnErrorWhileTickingIsReportedNotThrown) {
   EXPECT_EQ(r.execution.ticks, 2);
   EXPECT_EQ(r.error.rfind("t.xml: error while ticking: ", 0), 0u) << r.error;
   load("<Scripted statuses=\"RUNNING;SUCCESS\"/>");
-  const SessionResult h = session.run(options(), [](double) { throw std::runtime_error("hook"); }, "");
+  const SessionResult h = session.run(
+      options(), [](double) { throw std::runtime_error("hook"); }, "");
   EXPECT_EQ(h.error, "error while ticking: hook");
   EXPECT_EQ(h.execution.ticks, 1);
 }
 
 TEST_F(SessionFixture, ARobotStopFromTheHookIsAStopReason) {
   load("<Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/>");
-  const SessionResult r = session.run(options(), [](double) { throw RobotStop{"arm in alarm"}; }, "t.xml");
+  const SessionResult r = session.run(
+      options(), [](double) { throw RobotStop{"arm in alarm"}; }, "t.xml");
   EXPECT_EQ(r.stop_reason, "arm in alarm");
   EXPECT_TRUE(r.error.empty());
   EXPECT_EQ(r.execution.status, bt::NodeStatus::kFailure);

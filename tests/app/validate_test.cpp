@@ -23,7 +23,8 @@ void expect_rejected(const TempDir& dir, const BrokenTree& broken) {
   EXPECT_EQ(r.exit_code, 2) << broken.label << "\n" << r.err;
   const std::string prefix = path + ":" + std::to_string(broken.line) + ":";
   EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << broken.label << ": expected prefix " << prefix << "\n got: " << r.err;
-  EXPECT_NE(r.err.find(broken.contains), std::string::npos) << broken.label << ": no '" << broken.contains << "' in\n" << r.err;
+  EXPECT_NE(r.err.find(broken.contains), std::string::npos) << broken.label << ": no '" << broken.contains << "' in\n"
+                                                            << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << broken.label << ": one message per error\n" << r.err;
 }
 
@@ -32,29 +33,35 @@ TEST(Validate, EveryBrokenTreeKindNamesFileAndLine) {
   const std::vector<BrokenTree> cases = {
       {"malformed", "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"Main\">\n    <Sequence>\n", 0, ""},
       {"unknown_node", main_tree("    <Sequence>\n      <AlwaysSucces/>\n    </Sequence>"), 4, "AlwaysSuccess"},
-      {"unknown_attribute", main_tree("    <Repeat num_cycle=\"2\">\n      <AlwaysSuccess/>\n    </Repeat>"), 3, "num_cycles"},
+      {"unknown_attribute", main_tree("    <Repeat num_cycle=\"2\">\n      <AlwaysSuccess/>\n    </Repeat>"), 3,
+       "num_cycles"},
       {"missing_port", main_tree("    <Repeat>\n      <AlwaysSuccess/>\n    </Repeat>"), 3, "num_cycles"},
       {"bad_literal", main_tree("    <Repeat num_cycles=\"two\">\n      <AlwaysSuccess/>\n    </Repeat>"), 3, "two"},
-      {"decorator_two_children", main_tree("    <Inverter>\n      <AlwaysSuccess/>\n      <AlwaysSuccess/>\n    </Inverter>"), 3,
-       "Inverter"},
-      {"leaf_with_child", main_tree("    <AlwaysSuccess>\n      <AlwaysFailure/>\n    </AlwaysSuccess>"), 3, "AlwaysSuccess"},
+      {"decorator_two_children",
+       main_tree("    <Inverter>\n      <AlwaysSuccess/>\n      <AlwaysSuccess/>\n    </Inverter>"), 3, "Inverter"},
+      {"leaf_with_child", main_tree("    <AlwaysSuccess>\n      <AlwaysFailure/>\n    </AlwaysSuccess>"), 3,
+       "AlwaysSuccess"},
       {"unknown_subtree", main_tree("    <SubTree ID=\"Nowhere\"/>"), 3, "Nowhere"},
       {"recursive_subtree", main_tree("    <SubTree ID=\"Main\"/>"), 3, "Main"},
       {"script_syntax", main_tree("    <Script code=\"a := (1 + \"/>"), 3, "code"},
       {"precondition_syntax", main_tree("    <AlwaysSuccess _skipIf=\"a ==\"/>"), 3, "_skipIf"},
-      {"missing_main", "<root BTCPP_format=\"4\" main_tree_to_execute=\"Nope\">\n  <BehaviorTree ID=\"Main\">\n"
-                       "    <AlwaysSuccess/>\n  </BehaviorTree>\n</root>\n",
+      {"missing_main",
+       "<root BTCPP_format=\"4\" main_tree_to_execute=\"Nope\">\n  <BehaviorTree ID=\"Main\">\n"
+       "    <AlwaysSuccess/>\n  </BehaviorTree>\n</root>\n",
        1, "Nope"},
-      {"duplicate_id", "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n  <BehaviorTree ID=\"Main\">\n"
-                       "    <AlwaysSuccess/>\n  </BehaviorTree>\n  <BehaviorTree ID=\"Main\">\n    <AlwaysSuccess/>\n"
-                       "  </BehaviorTree>\n</root>\n",
+      {"duplicate_id",
+       "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n  <BehaviorTree ID=\"Main\">\n"
+       "    <AlwaysSuccess/>\n  </BehaviorTree>\n  <BehaviorTree ID=\"Main\">\n    <AlwaysSuccess/>\n"
+       "  </BehaviorTree>\n</root>\n",
        5, "Main"},
       {"wrong_root", "<tree>\n  <BehaviorTree ID=\"Main\"/>\n</tree>\n", 1, "tree"},
-      {"missing_include", "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n  <include path=\"absent.xml\"/>\n"
-                          "  <BehaviorTree ID=\"Main\">\n    <AlwaysSuccess/>\n  </BehaviorTree>\n</root>\n",
+      {"missing_include",
+       "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n  <include path=\"absent.xml\"/>\n"
+       "  <BehaviorTree ID=\"Main\">\n    <AlwaysSuccess/>\n  </BehaviorTree>\n</root>\n",
        2, "absent.xml"},
-      {"type_clash", main_tree("    <Sequence>\n      <Repeat num_cycles=\"{k}\">\n        <AlwaysSuccess/>\n      </Repeat>\n"
-                               "      <RunOnce then_skip=\"{k}\">\n        <AlwaysSuccess/>\n      </RunOnce>\n    </Sequence>"),
+      {"type_clash",
+       main_tree("    <Sequence>\n      <Repeat num_cycles=\"{k}\">\n        <AlwaysSuccess/>\n      </Repeat>\n"
+                 "      <RunOnce then_skip=\"{k}\">\n        <AlwaysSuccess/>\n      </RunOnce>\n    </Sequence>"),
        7, "k"},
   };
   for (const BrokenTree& broken : cases) {

@@ -22,7 +22,7 @@ TEST(Blackboard, TypeLocksOnFirstWrite) {
   bb->set<std::string>("a", "12");
   EXPECT_EQ(bb->get<int>("a"), 12);
   EXPECT_THROW(bb->set<double>("a", 2.5), BlackboardError);  // not a safe cast to int
-  bb->set<double>("a", 3.0);                                  // exact: allowed
+  bb->set<double>("a", 3.0);                                 // exact: allowed
   EXPECT_EQ(bb->get<int>("a"), 3);
   EXPECT_THROW(bb->set<int>("u", -1); bb->get<unsigned>("u"), BlackboardError);
 }

@@ -56,7 +56,8 @@ Trace run_reference_tree(const fs::path& xml) {
   t.status = std::string(to_string(s));
   for (const Transition& tr : recorder->transitions) {
     const std::string name = tr.path.substr(tr.path.rfind('/') + 1);
-    t.transitions.push_back(name + ": " + std::string(to_string(tr.previous)) + "->" + std::string(to_string(tr.current)));
+    t.transitions.push_back(name + ": " + std::string(to_string(tr.previous)) + "->" +
+                            std::string(to_string(tr.current)));
   }
   return t;
 }

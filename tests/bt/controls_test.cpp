@@ -14,11 +14,12 @@ std::string S(const std::string& name, const std::string& statuses) {
 TEST(Sequence, SuccessAfterRunningResetsChildrenBeforeReportingSuccess) {
   Harness h(tree_xml("<Sequence>" + S("a", "SUCCESS") + S("b", "RUNNING;SUCCESS") + "</Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
-  EXPECT_EQ(h.take(), (Lines{"T/Sequence: IDLE->RUNNING", "T/Sequence/a: IDLE->SUCCESS", "T/Sequence/b: IDLE->RUNNING"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Sequence: IDLE->RUNNING", "T/Sequence/a: IDLE->SUCCESS", "T/Sequence/b: IDLE->RUNNING"}));
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
-  EXPECT_EQ(h.take(), (Lines{"T/Sequence/b: RUNNING->SUCCESS", "T/Sequence/a: SUCCESS->IDLE",
-                             "T/Sequence/b: SUCCESS->IDLE", "T/Sequence: RUNNING->SUCCESS",
-                             "T/Sequence: SUCCESS->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Sequence/b: RUNNING->SUCCESS", "T/Sequence/a: SUCCESS->IDLE", "T/Sequence/b: SUCCESS->IDLE",
+                   "T/Sequence: RUNNING->SUCCESS", "T/Sequence: SUCCESS->IDLE"}));
 }
 
 TEST(Sequence, FailureResetsAllChildrenAndRestartsFromFirst) {
@@ -54,7 +55,8 @@ TEST(Sequence, HaltHaltsTheRunningChild) {
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   h.take();
   h.tree().halt();
-  EXPECT_EQ(h.take(), (Lines{"T/Sequence/a: SUCCESS->IDLE", "T/Sequence/b: RUNNING->IDLE", "T/Sequence: RUNNING->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Sequence/a: SUCCESS->IDLE", "T/Sequence/b: RUNNING->IDLE", "T/Sequence: RUNNING->IDLE"}));
 }
 
 TEST(SequenceWithMemory, FailureKeepsIndexSoTheFailedChildIsRetried) {
@@ -125,19 +127,21 @@ TEST(ReactiveSequence, AllSkipped) {
 TEST(Fallback, FirstSuccessWins) {
   Harness h(tree_xml("<Fallback>" + S("a", "FAILURE") + S("b", "RUNNING;SUCCESS") + S("c", "SUCCESS") + "</Fallback>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
-  EXPECT_EQ(h.take(), (Lines{"T/Fallback: IDLE->RUNNING", "T/Fallback/a: IDLE->FAILURE", "T/Fallback/b: IDLE->RUNNING"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Fallback: IDLE->RUNNING", "T/Fallback/a: IDLE->FAILURE", "T/Fallback/b: IDLE->RUNNING"}));
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
   // Resumes at `b` (does not re-tick `a`).
-  EXPECT_EQ(h.take(), (Lines{"T/Fallback/b: RUNNING->SUCCESS", "T/Fallback/a: FAILURE->IDLE", "T/Fallback/b: SUCCESS->IDLE",
-                             "T/Fallback: RUNNING->SUCCESS", "T/Fallback: SUCCESS->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Fallback/b: RUNNING->SUCCESS", "T/Fallback/a: FAILURE->IDLE", "T/Fallback/b: SUCCESS->IDLE",
+                   "T/Fallback: RUNNING->SUCCESS", "T/Fallback: SUCCESS->IDLE"}));
 }
 
 TEST(Fallback, AllFail) {
   Harness h(tree_xml("<Fallback>" + S("a", "FAILURE") + S("b", "FAILURE") + "</Fallback>"));
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
   EXPECT_EQ(h.take(), (Lines{"T/Fallback: IDLE->RUNNING", "T/Fallback/a: IDLE->FAILURE", "T/Fallback/b: IDLE->FAILURE",
-                             "T/Fallback/a: FAILURE->IDLE", "T/Fallback/b: FAILURE->IDLE", "T/Fallback: RUNNING->FAILURE",
-                             "T/Fallback: FAILURE->IDLE"}));
+                             "T/Fallback/a: FAILURE->IDLE", "T/Fallback/b: FAILURE->IDLE",
+                             "T/Fallback: RUNNING->FAILURE", "T/Fallback: FAILURE->IDLE"}));
 }
 
 TEST(Fallback, AllSkipped) {
@@ -167,19 +171,21 @@ TEST(ReactiveFallback, AllFail) {
 TEST(Parallel, AllMustSucceedByDefault) {
   Harness h(tree_xml("<Parallel>" + S("a", "RUNNING;SUCCESS") + S("b", "SUCCESS") + "</Parallel>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
-  EXPECT_EQ(h.take(), (Lines{"T/Parallel: IDLE->RUNNING", "T/Parallel/a: IDLE->RUNNING", "T/Parallel/b: IDLE->SUCCESS"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Parallel: IDLE->RUNNING", "T/Parallel/a: IDLE->RUNNING", "T/Parallel/b: IDLE->SUCCESS"}));
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
   // `b` completed already and is not ticked again.
-  EXPECT_EQ(h.take(), (Lines{"T/Parallel/a: RUNNING->SUCCESS", "T/Parallel/a: SUCCESS->IDLE", "T/Parallel/b: SUCCESS->IDLE",
-                             "T/Parallel: RUNNING->SUCCESS", "T/Parallel: SUCCESS->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Parallel/a: RUNNING->SUCCESS", "T/Parallel/a: SUCCESS->IDLE", "T/Parallel/b: SUCCESS->IDLE",
+                   "T/Parallel: RUNNING->SUCCESS", "T/Parallel: SUCCESS->IDLE"}));
 }
 
 TEST(Parallel, FailureHaltsRunningSibling) {
   Harness h(tree_xml("<Parallel>" + S("a", "RUNNING") + S("b", "FAILURE") + "</Parallel>"));
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
   EXPECT_EQ(h.take(), (Lines{"T/Parallel: IDLE->RUNNING", "T/Parallel/a: IDLE->RUNNING", "T/Parallel/b: IDLE->FAILURE",
-                             "T/Parallel/a: RUNNING->IDLE", "T/Parallel/b: FAILURE->IDLE", "T/Parallel: RUNNING->FAILURE",
-                             "T/Parallel: FAILURE->IDLE"}));
+                             "T/Parallel/a: RUNNING->IDLE", "T/Parallel/b: FAILURE->IDLE",
+                             "T/Parallel: RUNNING->FAILURE", "T/Parallel: FAILURE->IDLE"}));
 }
 
 TEST(Parallel, SuccessThresholdStopsEarlyAndHaltsOthers) {
@@ -188,13 +194,13 @@ TEST(Parallel, SuccessThresholdStopsEarlyAndHaltsOthers) {
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
   // The threshold is checked after each child: `c` is never ticked.
   EXPECT_EQ(h.take(), (Lines{"T/Parallel: IDLE->RUNNING", "T/Parallel/a: IDLE->RUNNING", "T/Parallel/b: IDLE->SUCCESS",
-                             "T/Parallel/a: RUNNING->IDLE", "T/Parallel/b: SUCCESS->IDLE", "T/Parallel: RUNNING->SUCCESS",
-                             "T/Parallel: SUCCESS->IDLE"}));
+                             "T/Parallel/a: RUNNING->IDLE", "T/Parallel/b: SUCCESS->IDLE",
+                             "T/Parallel: RUNNING->SUCCESS", "T/Parallel: SUCCESS->IDLE"}));
 }
 
 TEST(Parallel, FailureCountTwo) {
-  Harness h(tree_xml("<Parallel success_count=\"3\" failure_count=\"2\">" + S("a", "FAILURE") + S("b", "RUNNING;FAILURE") +
-                     S("c", "RUNNING") + "</Parallel>"));
+  Harness h(tree_xml("<Parallel success_count=\"3\" failure_count=\"2\">" + S("a", "FAILURE") +
+                     S("b", "RUNNING;FAILURE") + S("c", "RUNNING") + "</Parallel>"));
   // success_count 3 of 3: the first failure already makes success impossible.
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
 }
@@ -221,20 +227,23 @@ TEST(ParallelAll, MaxFailuresTwoToleratesOne) {
 }
 
 TEST(IfThenElse, ThenBranchAfterRunningCondition) {
-  Harness h(tree_xml("<IfThenElse>" + S("c", "RUNNING;SUCCESS") + S("t", "SUCCESS") + S("e", "FAILURE") + "</IfThenElse>"));
+  Harness h(
+      tree_xml("<IfThenElse>" + S("c", "RUNNING;SUCCESS") + S("t", "SUCCESS") + S("e", "FAILURE") + "</IfThenElse>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
-  EXPECT_EQ(h.take(), (Lines{"T/IfThenElse: IDLE->RUNNING", "T/IfThenElse/c: IDLE->RUNNING", "T/IfThenElse/c: RUNNING->SUCCESS",
-                             "T/IfThenElse/t: IDLE->SUCCESS", "T/IfThenElse/c: SUCCESS->IDLE", "T/IfThenElse/t: SUCCESS->IDLE",
-                             "T/IfThenElse: RUNNING->SUCCESS", "T/IfThenElse: SUCCESS->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/IfThenElse: IDLE->RUNNING", "T/IfThenElse/c: IDLE->RUNNING", "T/IfThenElse/c: RUNNING->SUCCESS",
+                   "T/IfThenElse/t: IDLE->SUCCESS", "T/IfThenElse/c: SUCCESS->IDLE", "T/IfThenElse/t: SUCCESS->IDLE",
+                   "T/IfThenElse: RUNNING->SUCCESS", "T/IfThenElse: SUCCESS->IDLE"}));
 }
 
 TEST(IfThenElse, ElseBranch) {
   Harness h(tree_xml("<IfThenElse>" + S("c", "FAILURE") + S("t", "SUCCESS") + S("e", "FAILURE") + "</IfThenElse>"));
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
-  EXPECT_EQ(h.take(), (Lines{"T/IfThenElse: IDLE->RUNNING", "T/IfThenElse/c: IDLE->FAILURE", "T/IfThenElse/e: IDLE->FAILURE",
-                             "T/IfThenElse/c: FAILURE->IDLE", "T/IfThenElse/e: FAILURE->IDLE",
-                             "T/IfThenElse: RUNNING->FAILURE", "T/IfThenElse: FAILURE->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/IfThenElse: IDLE->RUNNING", "T/IfThenElse/c: IDLE->FAILURE", "T/IfThenElse/e: IDLE->FAILURE",
+                   "T/IfThenElse/c: FAILURE->IDLE", "T/IfThenElse/e: FAILURE->IDLE", "T/IfThenElse: RUNNING->FAILURE",
+                   "T/IfThenElse: FAILURE->IDLE"}));
 }
 
 TEST(IfThenElse, TwoChildrenFailingConditionIsNotReset) {
@@ -254,7 +263,8 @@ TEST(WhileDoElse, ConditionReevaluatedEveryTickHaltsDoBranch) {
   Harness h(tree_xml("<WhileDoElse>" + S("c", "SUCCESS;SUCCESS;FAILURE") + S("do", "RUNNING") + S("else", "SUCCESS") +
                      "</WhileDoElse>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
-  EXPECT_EQ(h.take(), (Lines{"T/WhileDoElse: IDLE->RUNNING", "T/WhileDoElse/c: IDLE->SUCCESS", "T/WhileDoElse/do: IDLE->RUNNING"}));
+  EXPECT_EQ(h.take(), (Lines{"T/WhileDoElse: IDLE->RUNNING", "T/WhileDoElse/c: IDLE->SUCCESS",
+                             "T/WhileDoElse/do: IDLE->RUNNING"}));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   EXPECT_EQ(h.take(), Lines{});  // `c` stays SUCCESS (not reset while RUNNING): no transition
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);

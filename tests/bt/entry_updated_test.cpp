@@ -30,8 +30,9 @@ TEST(WasEntryUpdated, ScriptWritesCount) {
 }
 
 TEST(SkipUnlessUpdated, SkipsUntilTheEntryIsWritten) {
-  Harness h(tree_xml("<Sequence><SkipUnlessUpdated entry=\"{k}\"><Scripted name=\"c\" statuses=\"FAILURE\"/>"
-                     "</SkipUnlessUpdated><AlwaysSuccess/></Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><SkipUnlessUpdated entry=\"{k}\"><Scripted name=\"c\" statuses=\"FAILURE\"/>"
+               "</SkipUnlessUpdated><AlwaysSuccess/></Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);  // skipped: the Sequence goes on
   h.blackboard().set<double>("k", 2.0);
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);  // written: the child runs and fails
@@ -39,8 +40,9 @@ TEST(SkipUnlessUpdated, SkipsUntilTheEntryIsWritten) {
 }
 
 TEST(SkipUnlessUpdated, ARunningChildIsTickedOnWithoutAnUpdate) {
-  Harness h(tree_xml("<SkipUnlessUpdated entry=\"{k}\"><Scripted name=\"c\" statuses=\"RUNNING;SUCCESS\"/>"
-                     "</SkipUnlessUpdated>"));
+  Harness h(
+      tree_xml("<SkipUnlessUpdated entry=\"{k}\"><Scripted name=\"c\" statuses=\"RUNNING;SUCCESS\"/>"
+               "</SkipUnlessUpdated>"));
   h.blackboard().set<int>("k", 1);
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   EXPECT_EQ(h.take(), (Lines{"T/SkipUnlessUpdated/c: IDLE->RUNNING", "T/SkipUnlessUpdated: IDLE->RUNNING"}));

@@ -116,10 +116,31 @@ TEST_F(FactoryTest, ManifestsDescribePorts) {
   EXPECT_EQ(factory.manifest("Parallel")->ports.at("success_count").default_value, "-1");
   EXPECT_EQ(factory.manifest("IfThenElse")->max_children, 3u);
   EXPECT_EQ(factory.manifest("SubTree")->kind, NodeKind::kSubTree);
-  for (const char* id : {"Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback", "Parallel",
-                         "ParallelAll", "IfThenElse", "WhileDoElse", "Inverter", "ForceSuccess", "ForceFailure", "Repeat",
-                         "RetryUntilSuccessful", "KeepRunningUntilFailure", "Timeout", "Delay", "RunOnce", "SubTree",
-                         "AlwaysSuccess", "AlwaysFailure", "SetBlackboard", "Sleep", "Script", "ScriptCondition",
+  for (const char* id : {"Sequence",
+                         "SequenceWithMemory",
+                         "ReactiveSequence",
+                         "Fallback",
+                         "ReactiveFallback",
+                         "Parallel",
+                         "ParallelAll",
+                         "IfThenElse",
+                         "WhileDoElse",
+                         "Inverter",
+                         "ForceSuccess",
+                         "ForceFailure",
+                         "Repeat",
+                         "RetryUntilSuccessful",
+                         "KeepRunningUntilFailure",
+                         "Timeout",
+                         "Delay",
+                         "RunOnce",
+                         "SubTree",
+                         "AlwaysSuccess",
+                         "AlwaysFailure",
+                         "SetBlackboard",
+                         "Sleep",
+                         "Script",
+                         "ScriptCondition",
                          "Scripted"}) {
     EXPECT_NE(factory.manifest(id), nullptr) << id;
   }
@@ -128,24 +149,49 @@ TEST_F(FactoryTest, ManifestsDescribePorts) {
 // The 43 types BT.CPP 4.10's BehaviorTreeFactory registers (bt_factory.cpp; SequenceStar under
 // USE_V3_COMPATIBLE_NAMES), with their kinds, children and ports.
 TEST_F(FactoryTest, RegistersEveryBehaviorTreeCpp410BuiltIn) {
-  const std::vector<std::pair<const char*, NodeKind>> builtins = {
-      {"Fallback", NodeKind::kControl}, {"AsyncFallback", NodeKind::kControl}, {"Sequence", NodeKind::kControl},
-      {"AsyncSequence", NodeKind::kControl}, {"SequenceWithMemory", NodeKind::kControl},
-      {"SequenceStar", NodeKind::kControl}, {"Parallel", NodeKind::kControl}, {"ParallelAll", NodeKind::kControl},
-      {"ReactiveSequence", NodeKind::kControl}, {"ReactiveFallback", NodeKind::kControl},
-      {"IfThenElse", NodeKind::kControl}, {"WhileDoElse", NodeKind::kControl}, {"TryCatch", NodeKind::kControl},
-      {"Inverter", NodeKind::kDecorator}, {"RetryUntilSuccessful", NodeKind::kDecorator},
-      {"KeepRunningUntilFailure", NodeKind::kDecorator}, {"Repeat", NodeKind::kDecorator},
-      {"Timeout", NodeKind::kDecorator}, {"Delay", NodeKind::kDecorator}, {"RunOnce", NodeKind::kDecorator},
-      {"ForceSuccess", NodeKind::kDecorator}, {"ForceFailure", NodeKind::kDecorator},
-      {"AlwaysSuccess", NodeKind::kAction}, {"AlwaysFailure", NodeKind::kAction}, {"Script", NodeKind::kAction},
-      {"ScriptCondition", NodeKind::kCondition}, {"SetBlackboard", NodeKind::kAction}, {"Sleep", NodeKind::kAction},
-      {"UnsetBlackboard", NodeKind::kAction}, {"SubTree", NodeKind::kSubTree},
-      {"Precondition", NodeKind::kDecorator}, {"Switch2", NodeKind::kControl}, {"Switch3", NodeKind::kControl},
-      {"Switch4", NodeKind::kControl}, {"Switch5", NodeKind::kControl}, {"Switch6", NodeKind::kControl},
-      {"LoopInt", NodeKind::kDecorator}, {"LoopBool", NodeKind::kDecorator}, {"LoopDouble", NodeKind::kDecorator},
-      {"LoopString", NodeKind::kDecorator}, {"WasEntryUpdated", NodeKind::kAction},
-      {"SkipUnlessUpdated", NodeKind::kDecorator}, {"WaitValueUpdate", NodeKind::kDecorator}};
+  const std::vector<std::pair<const char*, NodeKind>> builtins = {{"Fallback", NodeKind::kControl},
+                                                                  {"AsyncFallback", NodeKind::kControl},
+                                                                  {"Sequence", NodeKind::kControl},
+                                                                  {"AsyncSequence", NodeKind::kControl},
+                                                                  {"SequenceWithMemory", NodeKind::kControl},
+                                                                  {"SequenceStar", NodeKind::kControl},
+                                                                  {"Parallel", NodeKind::kControl},
+                                                                  {"ParallelAll", NodeKind::kControl},
+                                                                  {"ReactiveSequence", NodeKind::kControl},
+                                                                  {"ReactiveFallback", NodeKind::kControl},
+                                                                  {"IfThenElse", NodeKind::kControl},
+                                                                  {"WhileDoElse", NodeKind::kControl},
+                                                                  {"TryCatch", NodeKind::kControl},
+                                                                  {"Inverter", NodeKind::kDecorator},
+                                                                  {"RetryUntilSuccessful", NodeKind::kDecorator},
+                                                                  {"KeepRunningUntilFailure", NodeKind::kDecorator},
+                                                                  {"Repeat", NodeKind::kDecorator},
+                                                                  {"Timeout", NodeKind::kDecorator},
+                                                                  {"Delay", NodeKind::kDecorator},
+                                                                  {"RunOnce", NodeKind::kDecorator},
+                                                                  {"ForceSuccess", NodeKind::kDecorator},
+                                                                  {"ForceFailure", NodeKind::kDecorator},
+                                                                  {"AlwaysSuccess", NodeKind::kAction},
+                                                                  {"AlwaysFailure", NodeKind::kAction},
+                                                                  {"Script", NodeKind::kAction},
+                                                                  {"ScriptCondition", NodeKind::kCondition},
+                                                                  {"SetBlackboard", NodeKind::kAction},
+                                                                  {"Sleep", NodeKind::kAction},
+                                                                  {"UnsetBlackboard", NodeKind::kAction},
+                                                                  {"SubTree", NodeKind::kSubTree},
+                                                                  {"Precondition", NodeKind::kDecorator},
+                                                                  {"Switch2", NodeKind::kControl},
+                                                                  {"Switch3", NodeKind::kControl},
+                                                                  {"Switch4", NodeKind::kControl},
+                                                                  {"Switch5", NodeKind::kControl},
+                                                                  {"Switch6", NodeKind::kControl},
+                                                                  {"LoopInt", NodeKind::kDecorator},
+                                                                  {"LoopBool", NodeKind::kDecorator},
+                                                                  {"LoopDouble", NodeKind::kDecorator},
+                                                                  {"LoopString", NodeKind::kDecorator},
+                                                                  {"WasEntryUpdated", NodeKind::kAction},
+                                                                  {"SkipUnlessUpdated", NodeKind::kDecorator},
+                                                                  {"WaitValueUpdate", NodeKind::kDecorator}};
   EXPECT_EQ(builtins.size(), 43u);
   for (const auto& [id, kind] : builtins) {
     const NodeManifest* m = factory.manifest(id);
@@ -182,13 +228,14 @@ TEST_F(FactoryTest, TreeNodesModelIsAValidGroot2Document) {
   EXPECT_STREQ(action->Attribute("ID"), "Probe");
   EXPECT_EQ(root->FirstChildElement("TreeNodesModel")->FirstChildElement("Control"), nullptr);  // built-ins omitted
   int inputs = 0;
-  for (auto* p = action->FirstChildElement("input_port"); p != nullptr; p = p->NextSiblingElement("input_port")) ++inputs;
+  for (auto* p = action->FirstChildElement("input_port"); p != nullptr; p = p->NextSiblingElement("input_port"))
+    ++inputs;
   EXPECT_EQ(inputs, 2);
   const std::string all = tree_nodes_model_xml(factory, true);
   EXPECT_NE(all.find("ID=\"ReactiveSequence\""), std::string::npos);
-  for (const char* id : {"AsyncSequence", "AsyncFallback", "SequenceStar", "TryCatch", "Precondition", "UnsetBlackboard",
-                         "Switch2", "Switch6", "LoopInt", "LoopBool", "LoopDouble", "LoopString", "WasEntryUpdated",
-                         "SkipUnlessUpdated", "WaitValueUpdate"}) {
+  for (const char* id : {"AsyncSequence", "AsyncFallback", "SequenceStar", "TryCatch", "Precondition",
+                         "UnsetBlackboard", "Switch2", "Switch6", "LoopInt", "LoopBool", "LoopDouble", "LoopString",
+                         "WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate"}) {
     EXPECT_NE(all.find("ID=\"" + std::string(id) + "\""), std::string::npos) << id;
   }
   // The exported model is itself accepted by the loader.
@@ -214,13 +261,13 @@ TEST(Paths, NamesTypeIdsAndSiblingSuffixes) {
     paths.push_back(n->path());
     uids.push_back(n->uid());
   }
-  EXPECT_EQ(paths, (std::vector<std::string>{"Main/Sequence", "Main/Sequence/AlwaysSuccess#1",
-                                             "Main/Sequence/AlwaysSuccess#2", "Main/Sequence/f",
-                                             "Main/Sequence/f/AlwaysFailure", "Main/Sequence/f/Sub",
-                                             "Main/Sequence/f/Sub/Inverter", "Main/Sequence/f/Sub/Inverter/AlwaysFailure",
-                                             "Main/Sequence/Sub", "Main/Sequence/Sub/Inverter",
-                                             "Main/Sequence/Sub/Inverter/AlwaysFailure", "Main/Sequence/third",
-                                             "Main/Sequence/third/Inverter", "Main/Sequence/third/Inverter/AlwaysFailure"}));
+  EXPECT_EQ(paths,
+            (std::vector<std::string>{"Main/Sequence", "Main/Sequence/AlwaysSuccess#1", "Main/Sequence/AlwaysSuccess#2",
+                                      "Main/Sequence/f", "Main/Sequence/f/AlwaysFailure", "Main/Sequence/f/Sub",
+                                      "Main/Sequence/f/Sub/Inverter", "Main/Sequence/f/Sub/Inverter/AlwaysFailure",
+                                      "Main/Sequence/Sub", "Main/Sequence/Sub/Inverter",
+                                      "Main/Sequence/Sub/Inverter/AlwaysFailure", "Main/Sequence/third",
+                                      "Main/Sequence/third/Inverter", "Main/Sequence/third/Inverter/AlwaysFailure"}));
   for (std::size_t i = 0; i < uids.size(); ++i) EXPECT_EQ(uids[i], static_cast<int>(i + 1));
   EXPECT_EQ(h.tree().find_node("Main/Sequence/third")->kind(), NodeKind::kSubTree);
   EXPECT_EQ(h.tree().main_tree_id(), "Main");
@@ -245,8 +292,8 @@ TEST(Observers, TransitionCarriesTimeUidPathAndType) {
 }
 
 TEST(NodeStatusNames, RoundTrip) {
-  for (NodeStatus s : {NodeStatus::kIdle, NodeStatus::kRunning, NodeStatus::kSuccess, NodeStatus::kFailure,
-                       NodeStatus::kSkipped}) {
+  for (NodeStatus s :
+       {NodeStatus::kIdle, NodeStatus::kRunning, NodeStatus::kSuccess, NodeStatus::kFailure, NodeStatus::kSkipped}) {
     EXPECT_EQ(parse_node_status(to_string(s)), s);
   }
   EXPECT_EQ(to_string(NodeStatus::kSkipped), "SKIPPED");

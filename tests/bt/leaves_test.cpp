@@ -57,8 +57,9 @@ TEST(SetBlackboard, WritesTextConvertedOnTypedRead) {
 }
 
 TEST(SetBlackboard, CopiesAnEntryWithItsType) {
-  Harness h(tree_xml("<Sequence><Script code=\"src := 2.5\"/><SetBlackboard value=\"{src}\" output_key=\"dst\"/>"
-                     "</Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><Script code=\"src := 2.5\"/><SetBlackboard value=\"{src}\" output_key=\"dst\"/>"
+               "</Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
   EXPECT_EQ(h.blackboard().get<double>("dst"), 2.5);
   EXPECT_THROW(h.blackboard().set<std::string>("dst", "not a number"), BlackboardError);
@@ -86,8 +87,9 @@ TEST(Script, RuntimeErrorPropagatesAsException) {
 }
 
 TEST(PreConditions, SuccessIfAndFailureIfSubstituteTheTick) {
-  Harness h(tree_xml("<Sequence><Script code=\"a := 1\"/><AlwaysFailure _successIf=\"a == 1\"/>"
-                     "<AlwaysSuccess name=\"x\" _failureIf=\"a == 1\"/></Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><Script code=\"a := 1\"/><AlwaysFailure _successIf=\"a == 1\"/>"
+               "<AlwaysSuccess name=\"x\" _failureIf=\"a == 1\"/></Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
   const Lines l = h.take();
   EXPECT_NE(std::find(l.begin(), l.end(), "T/Sequence/AlwaysFailure: IDLE->SUCCESS"), l.end());
@@ -125,9 +127,10 @@ TEST(PreConditions, SkipIfOnlyAppliesWhenIdle) {
 }
 
 TEST(PostConditions, OnSuccessOnFailurePostAndOnHalted) {
-  Harness h(tree_xml("<Sequence><Script code=\"n := 0; r := ''\"/>"
-                     "<AlwaysSuccess _onSuccess=\"r := 'ok'\" _post=\"n += 1\"/>"
-                     "<AlwaysFailure _onFailure=\"r := r .. '+failed'\" _post=\"n += 1\"/></Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><Script code=\"n := 0; r := ''\"/>"
+               "<AlwaysSuccess _onSuccess=\"r := 'ok'\" _post=\"n += 1\"/>"
+               "<AlwaysFailure _onFailure=\"r := r .. '+failed'\" _post=\"n += 1\"/></Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
   EXPECT_EQ(h.blackboard().get<std::string>("r"), "ok+failed");
   EXPECT_EQ(h.blackboard().get<int>("n"), 2);

@@ -67,8 +67,8 @@ std::string doc(const std::string& body) {
 
 TEST_F(LoaderTest, MalformedXml) {
   // tinyxml2 reports the line of the element left unclosed.
-  expect_error("bad.xml", "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n<Sequence>\n</BehaviorTree>\n</root>\n", 3,
-               "malformed XML");
+  expect_error("bad.xml", "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n<Sequence>\n</BehaviorTree>\n</root>\n",
+               3, "malformed XML");
 }
 
 // tinyxml2's own words ("Error=XML_ERROR_PARSING_ELEMENT ErrorID=6 (0x6) Line number=11") are
@@ -117,7 +117,8 @@ TEST_F(LoaderTest, UnknownNodeSuggestsClosest) {
 }
 
 TEST_F(LoaderTest, UnknownAttributeSuggestsPort) {
-  expect_error("a.xml", doc("<Sleep msec=\"1\" mesc=\"2\"/>"), 3, "node 'Sleep' has no port 'mesc'; did you mean 'msec'?");
+  expect_error("a.xml", doc("<Sleep msec=\"1\" mesc=\"2\"/>"), 3,
+               "node 'Sleep' has no port 'mesc'; did you mean 'msec'?");
 }
 
 TEST_F(LoaderTest, MissingRequiredPort) {
@@ -133,17 +134,19 @@ TEST_F(LoaderTest, BadLiteral) {
 }
 
 TEST_F(LoaderTest, TypeClashBetweenPortsSharingAKey) {
-  expect_error("t.xml", doc("<Sequence>\n<Sleep msec=\"{t}\"/>\n<Repeat num_cycles=\"{t}\">\n<AlwaysSuccess/>\n</Repeat>\n"
-                            "</Sequence>"),
+  expect_error("t.xml",
+               doc("<Sequence>\n<Sleep msec=\"{t}\"/>\n<Repeat num_cycles=\"{t}\">\n<AlwaysSuccess/>\n</Repeat>\n"
+                   "</Sequence>"),
                5, "type clash on blackboard key 't'");
 }
 
 TEST_F(LoaderTest, TypeClashAcrossSubTreeRemapping) {
-  expect_error("t2.xml",
-               "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\">\n"
-               "<BehaviorTree ID=\"T\"><Sequence><Sleep msec=\"{x}\"/><SubTree ID=\"S\" n=\"{x}\"/></Sequence></BehaviorTree>\n"
-               "<BehaviorTree ID=\"S\">\n<Repeat num_cycles=\"{n}\"><AlwaysSuccess/></Repeat>\n</BehaviorTree>\n</root>",
-               4, "type clash");
+  expect_error(
+      "t2.xml",
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\">\n"
+      "<BehaviorTree ID=\"T\"><Sequence><Sleep msec=\"{x}\"/><SubTree ID=\"S\" n=\"{x}\"/></Sequence></BehaviorTree>\n"
+      "<BehaviorTree ID=\"S\">\n<Repeat num_cycles=\"{n}\"><AlwaysSuccess/></Repeat>\n</BehaviorTree>\n</root>",
+      4, "type clash");
 }
 
 TEST_F(LoaderTest, MalformedSubTreePortValueNamesTheSubTreeLine) {
@@ -255,8 +258,9 @@ TEST_F(LoaderTest, WrongNumberOfChildren) {
                "Action node 'AlwaysSuccess' must not have children; it has 1");
   expect_error("c3.xml", doc("<IfThenElse>\n<AlwaysSuccess/>\n</IfThenElse>"), 3, "needs 2 to 3 children; it has 1");
   expect_error("c4.xml", doc("<Sequence/>"), 3, "needs at least 1 child; it has 0");
-  expect_error("c5.xml", "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n<AlwaysSuccess/><AlwaysSuccess/>\n"
-                         "</BehaviorTree>\n</root>",
+  expect_error("c5.xml",
+               "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n<AlwaysSuccess/><AlwaysSuccess/>\n"
+               "</BehaviorTree>\n</root>",
                2, "must have exactly one root node; it has 2");
 }
 

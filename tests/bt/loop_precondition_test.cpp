@@ -29,8 +29,9 @@ TEST(Precondition, FalseReturnsElseWithoutTickingTheChild) {
 TEST(Precondition, ElsePortGivesTheStatus) {
   Harness h(tree_xml("<Precondition if=\"false\" else=\"SUCCESS\"><AlwaysFailure/></Precondition>"));
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
-  Harness skip(tree_xml("<Sequence><Precondition if=\"false\" else=\"SKIPPED\"><AlwaysFailure/></Precondition>"
-                        "<AlwaysSuccess/></Sequence>"));
+  Harness skip(
+      tree_xml("<Sequence><Precondition if=\"false\" else=\"SKIPPED\"><AlwaysFailure/></Precondition>"
+               "<AlwaysSuccess/></Sequence>"));
   EXPECT_EQ(skip.tick(), NodeStatus::kSuccess);
 }
 
@@ -43,8 +44,10 @@ TEST(Precondition, TrueTicksTheChildAndTheNodeTurnsRunningAfterIt) {
 
 TEST(Precondition, AStartedChildIsNotReCheckedUntilItCompletes) {
   // The child falsifies the condition while it runs; the node goes on with it.
-  Harness h(tree_xml("<Sequence><Script code=\"x := 2\"/><Precondition if=\"x &gt; 1\"><Sequence>"
-                     "<Script code=\"x := 0\"/>" + S("c", "RUNNING;SUCCESS") + "</Sequence></Precondition></Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><Script code=\"x := 2\"/><Precondition if=\"x &gt; 1\"><Sequence>"
+               "<Script code=\"x := 0\"/>" +
+               S("c", "RUNNING;SUCCESS") + "</Sequence></Precondition></Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
 }
@@ -76,8 +79,9 @@ TEST(SharedQueue, ParsesAndPrints) {
 }
 
 TEST(Loop, LiteralQueueTicksTheChildOncePerItemOneItemPerTick) {
-  Harness h(tree_xml("<Sequence><Script code=\"sum := 0\"/><LoopInt queue=\"1;2;3\" value=\"{v}\">"
-                     "<Script code=\"sum := sum + v\"/></LoopInt></Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><Script code=\"sum := 0\"/><LoopInt queue=\"1;2;3\" value=\"{v}\">"
+               "<Script code=\"sum := sum + v\"/></LoopInt></Sequence>"));
   const RunResult r = h.run();
   EXPECT_EQ(r.status, NodeStatus::kSuccess);
   EXPECT_EQ(r.ticks, 4);  // one item per tick, then the empty queue gives if_empty
@@ -94,7 +98,8 @@ TEST(Loop, EmptyQueueGivesIfEmptyWithoutTurningRunning) {
 }
 
 TEST(Loop, ChildFailureStopsTheLoop) {
-  Harness h(tree_xml("<LoopDouble queue=\"0.5;1.5;2.5\" value=\"{x}\"><ScriptCondition code=\"x &lt; 1\"/></LoopDouble>"));
+  Harness h(
+      tree_xml("<LoopDouble queue=\"0.5;1.5;2.5\" value=\"{x}\"><ScriptCondition code=\"x &lt; 1\"/></LoopDouble>"));
   const RunResult r = h.run();
   EXPECT_EQ(r.status, NodeStatus::kFailure);
   EXPECT_EQ(r.ticks, 2);

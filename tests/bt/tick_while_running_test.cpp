@@ -43,8 +43,9 @@ TEST(TickWhileRunning, StopsAtTheBudgetStillRunningAndDoesNotHalt) {
 }
 
 TEST(TickWhileRunning, ATickThatThrowsIsCountedAndTheStatusBeforeItKept) {
-  Harness h(tree_xml("<Sequence><Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/><Script code=\"y := missing\"/>"
-                     "</Sequence>"));
+  Harness h(
+      tree_xml("<Sequence><Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/><Script code=\"y := missing\"/>"
+               "</Sequence>"));
   TickProgress progress;
   EXPECT_ANY_THROW(h.tree().tick_while_running({}, -1, progress));
   EXPECT_EQ(progress.ticks, 3);
@@ -55,8 +56,7 @@ TEST(TickWhileRunning, ATickThatThrowsIsCountedAndTheStatusBeforeItKept) {
 TEST(TickWhileRunning, AThrowFromThePausePropagatesBeforeTheNextTick) {
   Harness h(tree_xml("<Scripted statuses=\"RUNNING;RUNNING;SUCCESS\"/>"));
   TickProgress progress;
-  EXPECT_THROW(h.tree().tick_while_running([] { throw std::runtime_error("stop"); }, -1, progress),
-               std::runtime_error);
+  EXPECT_THROW(h.tree().tick_while_running([] { throw std::runtime_error("stop"); }, -1, progress), std::runtime_error);
   EXPECT_EQ(progress.ticks, 1);
   h.tree().halt();
 }

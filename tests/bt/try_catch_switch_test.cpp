@@ -21,10 +21,10 @@ TEST(TryCatch, AllTryChildrenSucceedTheCatchIsNotTicked) {
 TEST(TryCatch, FailureRunsTheCatchInTheSameTickAndFails) {
   Harness h(tree_xml("<TryCatch>" + S("a", "SUCCESS") + S("b", "FAILURE") + S("catch", "SUCCESS") + "</TryCatch>"));
   EXPECT_EQ(h.tick(), NodeStatus::kFailure);
-  EXPECT_EQ(h.take(), (Lines{"T/TryCatch: IDLE->RUNNING", "T/TryCatch/a: IDLE->SUCCESS", "T/TryCatch/b: IDLE->FAILURE",
-                             "T/TryCatch/a: SUCCESS->IDLE", "T/TryCatch/b: FAILURE->IDLE",
-                             "T/TryCatch/catch: IDLE->SUCCESS", "T/TryCatch/catch: SUCCESS->IDLE",
-                             "T/TryCatch: RUNNING->FAILURE", "T/TryCatch: FAILURE->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/TryCatch: IDLE->RUNNING", "T/TryCatch/a: IDLE->SUCCESS", "T/TryCatch/b: IDLE->FAILURE",
+                   "T/TryCatch/a: SUCCESS->IDLE", "T/TryCatch/b: FAILURE->IDLE", "T/TryCatch/catch: IDLE->SUCCESS",
+                   "T/TryCatch/catch: SUCCESS->IDLE", "T/TryCatch: RUNNING->FAILURE", "T/TryCatch: FAILURE->IDLE"}));
 }
 
 TEST(TryCatch, RunningCatchIsTickedOnAndAFailingCatchStillGivesFailure) {
@@ -75,8 +75,9 @@ TEST(Switch, CaseMatching) {
 }
 
 std::string switch3() {
-  return tree_xml("<Switch3 variable=\"{v}\" case_1=\"1\" case_2=\"42\" case_3=\"blue\">" + S("one", "RUNNING;SUCCESS") +
-                  S("answer", "SUCCESS") + S("blue", "FAILURE") + S("other", "SUCCESS") + "</Switch3>");
+  return tree_xml("<Switch3 variable=\"{v}\" case_1=\"1\" case_2=\"42\" case_3=\"blue\">" +
+                  S("one", "RUNNING;SUCCESS") + S("answer", "SUCCESS") + S("blue", "FAILURE") + S("other", "SUCCESS") +
+                  "</Switch3>");
 }
 
 TEST(Switch, SelectsTheMatchingCaseAndTurnsRunningOnlyAfterTheChild) {
@@ -105,9 +106,9 @@ TEST(Switch, ChangingCaseHaltsTheRunningChild) {
   EXPECT_EQ(h.take(), (Lines{"T/Switch3/one: IDLE->RUNNING", "T/Switch3: IDLE->RUNNING"}));
   h.blackboard().set<int>("v", 42);
   EXPECT_EQ(h.tick(), NodeStatus::kSuccess);
-  EXPECT_EQ(h.take(), (Lines{"T/Switch3/one: RUNNING->IDLE", "T/Switch3/answer: IDLE->SUCCESS",
-                             "T/Switch3/answer: SUCCESS->IDLE", "T/Switch3: RUNNING->SUCCESS",
-                             "T/Switch3: SUCCESS->IDLE"}));
+  EXPECT_EQ(h.take(),
+            (Lines{"T/Switch3/one: RUNNING->IDLE", "T/Switch3/answer: IDLE->SUCCESS", "T/Switch3/answer: SUCCESS->IDLE",
+                   "T/Switch3: RUNNING->SUCCESS", "T/Switch3: SUCCESS->IDLE"}));
 }
 
 TEST(Switch, EnumeratorsCompareByValue) {

@@ -82,8 +82,8 @@ TEST(WakeUp, PlainSequenceAndFallbackDoNotYield) {
 }
 
 TEST(WakeUp, AsyncSequenceYieldsBetweenSynchronousChildren) {
-  Harness h(tree_xml("<AsyncSequence>" + S("a", "SUCCESS") + S("b", "SUCCESS") + S("c", "SUCCESS") +
-                     "</AsyncSequence>"));
+  Harness h(
+      tree_xml("<AsyncSequence>" + S("a", "SUCCESS") + S("b", "SUCCESS") + S("c", "SUCCESS") + "</AsyncSequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   EXPECT_EQ(h.take(), (Lines{"T/AsyncSequence: IDLE->RUNNING", "T/AsyncSequence/a: IDLE->SUCCESS"}));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
@@ -109,8 +109,8 @@ TEST(WakeUp, AsyncSequenceFailureResetsAndFails) {
 }
 
 TEST(WakeUp, AsyncFallbackYieldsBetweenSynchronousFailures) {
-  Harness h(tree_xml("<AsyncFallback>" + S("a", "FAILURE") + S("b", "FAILURE") + S("c", "SUCCESS") +
-                     "</AsyncFallback>"));
+  Harness h(
+      tree_xml("<AsyncFallback>" + S("a", "FAILURE") + S("b", "FAILURE") + S("c", "SUCCESS") + "</AsyncFallback>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   h.take();
@@ -164,8 +164,10 @@ TEST(HaltTree, ResetsLeavesLeftCompletedBelowAFinishedBranch) {
 }
 
 TEST(HaltTree, RunsOnHaltedOfEveryNode) {
-  Harness h(tree_xml("<Sequence _onHalted=\"n := n + 1\"><Script code=\"n := 0\"/>"
-                     "<AlwaysSuccess _onHalted=\"n := n + 10\"/>" + S("run", "RUNNING") + "</Sequence>"));
+  Harness h(
+      tree_xml("<Sequence _onHalted=\"n := n + 1\"><Script code=\"n := 0\"/>"
+               "<AlwaysSuccess _onHalted=\"n := n + 10\"/>" +
+               S("run", "RUNNING") + "</Sequence>"));
   EXPECT_EQ(h.tick(), NodeStatus::kRunning);
   h.tree().halt();
   // Sequence halted by the tree, then once more by the visit; the leaf once, by the visit.

@@ -18,17 +18,17 @@ int error_column(const std::string& code) {
 }
 
 TEST(ScriptSyntax, ErrorsNameTheColumn) {
-  EXPECT_EQ(error_column(""), 1);            // empty script
+  EXPECT_EQ(error_column(""), 1);  // empty script
   EXPECT_EQ(error_column("  ;  "), 1);
-  EXPECT_EQ(error_column("1 +"), 4);         // end of script where a value is expected
+  EXPECT_EQ(error_column("1 +"), 4);  // end of script where a value is expected
   EXPECT_EQ(error_column("a := (1 + 2"), 12);
-  EXPECT_EQ(error_column("x := 'abc"), 6);   // unterminated string: the opening quote
+  EXPECT_EQ(error_column("x := 'abc"), 6);  // unterminated string: the opening quote
   EXPECT_EQ(error_column("a $ b"), 3);
-  EXPECT_EQ(error_column("12abc"), 1);       // bad suffix
+  EXPECT_EQ(error_column("12abc"), 1);  // bad suffix
   EXPECT_EQ(error_column("0x"), 1);
   EXPECT_EQ(error_column("99999999999999999999"), 1);
-  EXPECT_EQ(error_column("1 + 2 = 3"), 1);   // assignment to a non-name
-  EXPECT_EQ(error_column("a = b = 1"), 7);   // chained assignment
+  EXPECT_EQ(error_column("1 + 2 = 3"), 1);  // assignment to a non-name
+  EXPECT_EQ(error_column("a = b = 1"), 7);  // chained assignment
   EXPECT_EQ(error_column("a b"), 3);
   EXPECT_EQ(error_column("true ? 1"), 9);
   EXPECT_EQ(error_column("@ := 1"), 1);
@@ -71,8 +71,7 @@ TEST(ScriptSyntax, DeepNestingIsAnErrorNotACrash) {
   // Moderate nesting is fine.
   const int ok = Program::kMaxDepth / 4;
   testing::MapEnvironment env;
-  EXPECT_EQ(Program::compile(std::string(ok, '(') + "7" + std::string(ok, ')')).evaluate(env),
-            Value(std::int64_t{7}));
+  EXPECT_EQ(Program::compile(std::string(ok, '(') + "7" + std::string(ok, ')')).evaluate(env), Value(std::int64_t{7}));
 }
 
 TEST(ScriptSyntax, ManyStatementsAreNotNesting) {

@@ -29,7 +29,7 @@ TEST(ScriptArithmetic, IntegerAndRealRules) {
   EXPECT_EQ(run("1 + 2 * 3"), Value(std::int64_t{7}));
   EXPECT_EQ(run("(1 + 2) * 3"), Value(std::int64_t{9}));
   EXPECT_EQ(run("10 - 4 - 3"), Value(std::int64_t{3}));  // left associative
-  EXPECT_EQ(run("7 / 2"), Value(3.5));                    // '/' divides as reals, as BT.CPP
+  EXPECT_EQ(run("7 / 2"), Value(3.5));                   // '/' divides as reals, as BT.CPP
   EXPECT_EQ(run("6 / 2"), Value(3.0));
   EXPECT_EQ(run("1 + 0.5"), Value(1.5));
   EXPECT_EQ(run("-3 + 1"), Value(std::int64_t{-2}));
@@ -75,7 +75,7 @@ TEST(ScriptComparison, NumbersStringsChains) {
   EXPECT_EQ(run("'abc' < 'abd'"), Value(true));
   EXPECT_EQ(run("1 < 2 < 3"), Value(true));
   EXPECT_EQ(run("1 < 3 < 2"), Value(false));
-  EXPECT_EQ(run("'3' == 3"), Value(true));      // a string compared with a number is converted
+  EXPECT_EQ(run("'3' == 3"), Value(true));  // a string compared with a number is converted
   EXPECT_EQ(run("'true' == 1"), Value(true));
   EXPECT_EQ(run("true == 1"), Value(true));
   EXPECT_THROW(run("'abc' == 3"), ScriptError);
@@ -124,16 +124,16 @@ TEST(ScriptAssignment, CreateAssignCompound) {
 
 TEST(ScriptAssignment, Errors) {
   MapEnvironment env;
-  EXPECT_THROW(run("nope = 1", env), ScriptError);   // '=' needs an existing entry
+  EXPECT_THROW(run("nope = 1", env), ScriptError);  // '=' needs an existing entry
   EXPECT_THROW(run("nope += 1", env), ScriptError);
   EXPECT_FALSE(env.vars.count("nope"));
   env.vars["empty"] = std::monostate{};
-  EXPECT_NO_THROW(run("empty = 1", env));             // '=' on an existing empty entry is fine
+  EXPECT_NO_THROW(run("empty = 1", env));  // '=' on an existing empty entry is fine
   env.vars["e2"] = std::monostate{};
-  EXPECT_THROW(run("e2 += 1", env), ScriptError);     // but compound needs a value
-  EXPECT_THROW(run("x := e3", env), ScriptError);     // unknown variable on the right
+  EXPECT_THROW(run("e2 += 1", env), ScriptError);  // but compound needs a value
+  EXPECT_THROW(run("x := e3", env), ScriptError);  // unknown variable on the right
   env.vars["e4"] = std::monostate{};
-  EXPECT_THROW(run("x := e4", env), ScriptError);     // empty on the right
+  EXPECT_THROW(run("x := e4", env), ScriptError);  // empty on the right
   run("s := 'ab'", env);
   EXPECT_THROW(run("s -= 'b'", env), ScriptError);
   run("i := 1", env);

@@ -65,5 +65,6 @@ TEST(Footprint, RoundObjectIsPushedStraightThroughItsCentre) {
   const PushFace f = choose_push_face({0.3, 0.1, 0}, {0.07, 0.07, 0}, deg_to_rad(30));
   EXPECT_EQ(f.index, -1);
   EXPECT_NEAR(wrap_angle(f.outward_normal_rad - deg_to_rad(210)), 0, 1e-12);
-  EXPECT_NEAR((f.centre_m - Eigen::Vector2d{0.3 - 0.035 * std::cos(deg_to_rad(30)), 0.1 - 0.035 * 0.5}).norm(), 0, 1e-12);
+  EXPECT_NEAR((f.centre_m - Eigen::Vector2d{0.3 - 0.035 * std::cos(deg_to_rad(30)), 0.1 - 0.035 * 0.5}).norm(), 0,
+              1e-12);
 }

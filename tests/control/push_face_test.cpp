@@ -30,8 +30,8 @@ TEST(PushFace, ThePapersFaceForATableAlignedRectangle) {
 }
 
 TEST(PushFace, AnOctagonIsPushedOnTheFaceTowardTheTarget) {
-  const PushFace f = choose_push_face({0.27, 0.07, 0}, {0.0554, 0.0554, 8},
-                                      initial_push_direction_rad({0.27, 0.07}, {0.38, 0.0}));
+  const PushFace f =
+      choose_push_face({0.27, 0.07, 0}, {0.0554, 0.0554, 8}, initial_push_direction_rad({0.27, 0.07}, {0.38, 0.0}));
   EXPECT_NEAR(wrap_angle(f.outward_normal_rad - deg_to_rad(135)), 0, 1e-12);
 }
 
@@ -43,10 +43,8 @@ TEST(PushFace, FaceAwayFromTheTargetInEachQuadrant) {
     int face;
   };
   // Target far in +x → push the -x face (index 2), and so on.
-  for (const Case& c : {Case{{0.5, 0.05}, 2}, Case{{0.1, -0.05}, 0}, Case{{0.32, 0.2}, 3},
-                        Case{{0.28, -0.2}, 1}}) {
-    const PushFace f = choose_push_face(
-        object, size, initial_push_direction_rad(object.position(), c.target));
+  for (const Case& c : {Case{{0.5, 0.05}, 2}, Case{{0.1, -0.05}, 0}, Case{{0.32, 0.2}, 3}, Case{{0.28, -0.2}, 1}}) {
+    const PushFace f = choose_push_face(object, size, initial_push_direction_rad(object.position(), c.target));
     EXPECT_EQ(f.index, c.face) << c.target.transpose();
   }
 }
@@ -104,10 +102,8 @@ TEST(PushFace, PreContactDomeIsOutsideTheObject) {
   const c2f::geometry::Pose2 object{0.0, 0.0, deg_to_rad(-35)};
   for (double dir = -kPi; dir < kPi; dir += 0.4) {
     const PushPlan plan = plan_push({0, 0, 0.1, 0}, object, {0.06, 0.03}, dir, params);
-    const Eigen::Vector2d n{std::cos(plan.face.outward_normal_rad),
-                            std::sin(plan.face.outward_normal_rad)};
-    const Eigen::Vector2d dome = sensor_pose(plan.pre_contact_pose, params.p_FlangeSensor_m.head<2>())
-                                     .position();
+    const Eigen::Vector2d n{std::cos(plan.face.outward_normal_rad), std::sin(plan.face.outward_normal_rad)};
+    const Eigen::Vector2d dome = sensor_pose(plan.pre_contact_pose, params.p_FlangeSensor_m.head<2>()).position();
     EXPECT_NEAR(n.dot(dome - plan.face.centre_m), params.dome_radius_m + params.standoff_m, 1e-12);
   }
 }

@@ -46,8 +46,8 @@ TEST(SensorMove, RotationIsNotWrapped) {
 }
 
 TEST(SensorMove, AppliesClampsBeforeComposing) {
-  const Pose4 next = compose_sensor_move({0, 0, 0, 0}, {0, 0}, {0.1, 0, 0.1, 0},
-                                         {.forward_m = 0.002, .lateral_m = 0.001});
+  const Pose4 next =
+      compose_sensor_move({0, 0, 0, 0}, {0, 0}, {0.1, 0, 0.1, 0}, {.forward_m = 0.002, .lateral_m = 0.001});
   EXPECT_NEAR(next.x_m, 0.002, 1e-12);
   EXPECT_NEAR(next.y_m, 0.001, 1e-12);
 }

@@ -23,8 +23,9 @@ Pose4 hold(const Pose4& X, const FlangeTwist& v, double t_s) {
 }  // namespace
 
 TEST(FractionOfMove, ClampsThenScalesEveryComponent) {
-  const SensorMove m = fraction_of_move({0.006, -0.003, 0.001, 0.2},
-                                        {.forward_m = 0.004, .normal_m = 0.002, .lateral_m = 0.002, .yaw_rad = 0.12}, 0.4);
+  const SensorMove m =
+      fraction_of_move({0.006, -0.003, 0.001, 0.2},
+                       {.forward_m = 0.004, .normal_m = 0.002, .lateral_m = 0.002, .yaw_rad = 0.12}, 0.4);
   EXPECT_NEAR(m.forward_m, 0.0016, 1e-15);
   EXPECT_NEAR(m.normal_m, -0.0008, 1e-15);
   EXPECT_NEAR(m.lateral_m, 0.0004, 1e-15);
@@ -70,8 +71,8 @@ TEST(FlangeTwist, APureYawKeepsTheDomeCentreAtTheEndOfThePeriod) {
 
 TEST(FlangeTwist, RejectsAPeriodThatIsNotPositive) {
   const Pose4 ee{0.3, 0.0, 0.07, 0.0};
-  for (const double period_s : {0.0, -0.1, std::numeric_limits<double>::quiet_NaN(),
-                                std::numeric_limits<double>::infinity()}) {
+  for (const double period_s :
+       {0.0, -0.1, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     EXPECT_THROW(flange_twist_for_move(ee, {0.05, 0}, {0.003, 0, 0, 0}, {}, period_s), std::invalid_argument)
         << period_s;
   }
@@ -91,8 +92,8 @@ TEST(SensorMoveBetween, ReadsTheDisplacementInTheStartingSensorFrame) {
 TEST(SensorMoveBetween, InvertsComposeSensorMove) {
   const Eigen::Vector2d p_FS{0.055, -0.003};
   const Pose4 from{0.31, -0.07, 0.07, 3.1};
-  for (const SensorMove& move : {SensorMove{0.003, 0.001, -0.002, 0.0}, SensorMove{-0.006, 0, 0.0015, -0.12},
-                                 SensorMove{0.0, 0.0, 0.0, 0.4}}) {
+  for (const SensorMove& move :
+       {SensorMove{0.003, 0.001, -0.002, 0.0}, SensorMove{-0.006, 0, 0.0015, -0.12}, SensorMove{0.0, 0.0, 0.0, 0.4}}) {
     const Pose4 to = compose_sensor_move(from, p_FS, move, {});
     const SensorMove m = sensor_move_between(from, to, p_FS);
     EXPECT_NEAR(m.forward_m, move.forward_m + move.normal_m, 1e-12);

@@ -12,13 +12,11 @@ TEST(TargetAlignment, BearingToPointInSensorFrame) {
   EXPECT_NEAR(bearing_to_point_rad({0, 0, 0}, {1, 0}), 0.0, 1e-12);
   EXPECT_NEAR(bearing_to_point_rad({0, 0, 0}, {1, 1}), kPi / 4, 1e-12);
   EXPECT_NEAR(bearing_to_point_rad({1, 1, kPi / 2}, {0, 1}), kPi / 2, 1e-12);
-  EXPECT_NEAR(bearing_to_point_rad({0, 0, deg_to_rad(170)}, {-1, -0.2}),
-              deg_to_rad(180 + 11.3099 - 170) , 1e-5);
+  EXPECT_NEAR(bearing_to_point_rad({0, 0, deg_to_rad(170)}, {-1, -0.2}), deg_to_rad(180 + 11.3099 - 170), 1e-5);
 }
 
 TEST(TargetAlignment, BearingOfDirectionWraps) {
-  EXPECT_NEAR(bearing_of_direction_rad({0, 0, deg_to_rad(170)}, deg_to_rad(-170)), deg_to_rad(20),
-              1e-12);
+  EXPECT_NEAR(bearing_of_direction_rad({0, 0, deg_to_rad(170)}, deg_to_rad(-170)), deg_to_rad(20), 1e-12);
 }
 
 TEST(TargetAlignment, Stage2DirectionPointsAtTheTargetLine) {
@@ -79,8 +77,8 @@ TEST(TargetAlignment, LinePursuitAimsAheadOfTheFootOnTheLine) {
   EXPECT_NEAR(line_pursuit_bearing_rad({0.45, 0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}, 0.0, 0.03), 0.0, 1e-12);
   EXPECT_GT(line_pursuit_bearing_rad(sensor, {0.5, 0.03}, {1.0, 0.0}, 0.0, 0.09), -kPi / 4);
   // Measured from the sensor's heading: turned 10 deg left of the line, the bearing is 10 deg right.
-  EXPECT_NEAR(line_pursuit_bearing_rad({0.45, 0.0, deg_to_rad(10)}, {0.5, 0.0}, {1.0, 0.0}, 0.0, 0.03),
-              deg_to_rad(-10), 1e-12);
+  EXPECT_NEAR(line_pursuit_bearing_rad({0.45, 0.0, deg_to_rad(10)}, {0.5, 0.0}, {1.0, 0.0}, 0.0, 0.03), deg_to_rad(-10),
+              1e-12);
 }
 
 TEST(TargetAlignment, Stage3LookaheadGrowsOverTheLastStretch) {

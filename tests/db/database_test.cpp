@@ -92,8 +92,8 @@ TEST(Database, OpenWritesTheFirstFrameOfAnEmptyWalOnly) {
   ScratchDir dir;
   const std::string path = dir.file("trials.db");
   const std::string wal = path + "-wal";
-  const auto page_size = static_cast<std::uintmax_t>(
-      std::stoi(Database::open(path, OpenMode::kReadWrite).query_text("PRAGMA page_size")));
+  const auto page_size =
+      static_cast<std::uintmax_t>(std::stoi(Database::open(path, OpenMode::kReadWrite).query_text("PRAGMA page_size")));
   const std::uintmax_t header = 32, frame = 24 + page_size;  // sqlite.org/fileformat2.html#walformat
   {
     auto writer = Database::open(path, OpenMode::kReadWrite);

@@ -13,8 +13,7 @@ namespace c2f::db::testing {
 
 ScratchDir::ScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string name =
-      info ? fmt::format("{}_{}", info->test_suite_name(), info->name()) : std::string("no_test");
+  const std::string name = info ? fmt::format("{}_{}", info->test_suite_name(), info->name()) : std::string("no_test");
   path_ = std::filesystem::temp_directory_path() / fmt::format("c2f_db_test_{}_{}", ::getpid(), name);
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);
@@ -52,12 +51,12 @@ struct ExampleTrial {
   std::optional<double> etheta;
 };
 const ExampleTrial kTrials[] = {
-    {"cuboid", "single", 4, -3, std::nullopt},  {"cuboid", "single", -6, 5, std::nullopt},
-    {"cuboid", "single", 8, -7, std::nullopt},  {"cuboid", "multi", 1, 1, 1.0},
-    {"cuboid", "multi", -2, -1, -2.0},          {"cuboid", "multi", 3, 4, 3.0},
-    {"hexagon", "single", 5, 2, std::nullopt},  {"hexagon", "single", -5, -4, std::nullopt},
-    {"hexagon", "single", 8, 6, std::nullopt},  {"hexagon", "multi", 2, 1, -1.0},
-    {"hexagon", "multi", 3, -2, 2.0},           {"hexagon", "multi", -4, 3, 3.0},
+    {"cuboid", "single", 4, -3, std::nullopt}, {"cuboid", "single", -6, 5, std::nullopt},
+    {"cuboid", "single", 8, -7, std::nullopt}, {"cuboid", "multi", 1, 1, 1.0},
+    {"cuboid", "multi", -2, -1, -2.0},         {"cuboid", "multi", 3, 4, 3.0},
+    {"hexagon", "single", 5, 2, std::nullopt}, {"hexagon", "single", -5, -4, std::nullopt},
+    {"hexagon", "single", 8, 6, std::nullopt}, {"hexagon", "multi", 2, 1, -1.0},
+    {"hexagon", "multi", 3, -2, 2.0},          {"hexagon", "multi", -4, 3, 3.0},
 };
 
 }  // namespace
@@ -105,7 +104,7 @@ std::int64_t write_example_run(Database& database) {
     Localisation localisation;
     localisation.kind = "coarse";
     localisation.estimate_x_mm = 1.0 + 0.5 * (index % 3);  // |error x| = 1, 1.5, 2
-    localisation.estimate_y_mm = -1.0;                      // |error y| = 1
+    localisation.estimate_y_mm = -1.0;                     // |error y| = 1
     localisation.estimate_theta_deg = 12.0;
     localisation.truth = PlanarPoseMm{0.0, 0.0, 10.0};
     localisation.error_theta_deg = 2.0;

@@ -95,7 +95,7 @@ TEST_F(Queries, Table2MeanAndStd) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].object, "cuboid");
   EXPECT_EQ(rows[0].x_mm.n, 6);
-  EXPECT_NEAR(rows[0].x_mm.mean, 1.5, 1e-12);        // |x| = 1, 1.5, 2, 1, 1.5, 2
+  EXPECT_NEAR(rows[0].x_mm.mean, 1.5, 1e-12);  // |x| = 1, 1.5, 2, 1, 1.5, 2
   EXPECT_NEAR(rows[0].x_mm.std, std::sqrt(0.2), 1e-12);
   EXPECT_NEAR(rows[0].y_mm.mean, 1.0, 1e-12);
   ASSERT_TRUE(rows[0].theta_deg.has_value());
@@ -156,8 +156,7 @@ TEST(Table3Format, TheVisionOnlyColumnAndItsPValueWhenARowHasIt) {
   EXPECT_NE(text.find("n (s/v/m)  Single-stage  Vision-only  Multi-stage  p (s/m)   p (v/m)"), std::string::npos)
       << text;
   const char* cuboid = "cuboid  30/30/30   6.0 ± 3.0     2.5 ± 1.5    1.00 ± 0.50  < 0.0001  0.0123";
-  EXPECT_NE(text.find(cuboid), std::string::npos)
-      << text;
+  EXPECT_NE(text.find(cuboid), std::string::npos) << text;
   EXPECT_NE(text.find("0.0002   0.0456"), std::string::npos) << text;
   EXPECT_EQ(to_json(rows[0])["vision_y_test"]["p_two_sided"].get<double>(), 0.0456);
   // Without the vision method: the paper's layout, unchanged.
@@ -169,7 +168,8 @@ TEST(Table3Format, TheVisionOnlyColumnAndItsPValueWhenARowHasIt) {
 TEST_F(Queries, Table3ViewAggregatesInSql) {
   auto database = reader();
   Statement select = database.prepare(
-      "SELECT n, mean_x_mm, var_x_mm2 FROM table3_by_run WHERE run_id = ?1 AND object = 'cuboid' AND method = 'single'");
+      "SELECT n, mean_x_mm, var_x_mm2 FROM table3_by_run WHERE run_id = ?1 AND object = 'cuboid' AND method = "
+      "'single'");
   select.bind(1, run_id_);
   ASSERT_TRUE(select.step());
   EXPECT_EQ(select.column_int(0), 3);
@@ -182,11 +182,12 @@ TEST_F(Queries, ExportCsvAndJson) {
   std::ostringstream csv;
   export_csv(database, "trials", csv, run_id_);
   const std::string text = csv.str();
-  EXPECT_EQ(text.substr(0, text.find('\n')), "id,run_id,trial_index,method,object,position_index,orientation_index,"
-                                             "seed,object_outline,initial_x_mm,initial_y_mm,initial_theta_deg,"
-                                             "target_x_mm,target_y_mm,target_theta_deg,final_x_mm,final_y_mm,"
-                                             "final_theta_deg,error_x_mm,error_y_mm,error_theta_deg,status,reason,"
-                                             "sim_time_s,wall_time_s,ticks,pushes");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "id,run_id,trial_index,method,object,position_index,orientation_index,"
+            "seed,object_outline,initial_x_mm,initial_y_mm,initial_theta_deg,"
+            "target_x_mm,target_y_mm,target_theta_deg,final_x_mm,final_y_mm,"
+            "final_theta_deg,error_x_mm,error_y_mm,error_theta_deg,status,reason,"
+            "sim_time_s,wall_time_s,ticks,pushes");
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 13);
   EXPECT_NE(text.find("\"[[-20.0,-15.0],[20.0,-15.0],[20.0,15.0],[-20.0,15.0]]\""), std::string::npos) << text;
   std::ostringstream transitions;

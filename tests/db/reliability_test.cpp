@@ -25,7 +25,8 @@ pid_t fork_writer(const std::string& path, int trials) {
   try {
     auto database = Database::open(path, OpenMode::kReadWrite);
     TrialLogger logger(database, RunInfo{});
-    for (int i = 0; trials < 0 || i < trials; ++i) testing::log_counted_trial(logger, i, 100 + 37 * (i % 7), 20 + i % 5);
+    for (int i = 0; trials < 0 || i < trials; ++i)
+      testing::log_counted_trial(logger, i, 100 + 37 * (i % 7), 20 + i % 5);
     logger.finish_run();
   } catch (...) {
     code = 3;

@@ -80,8 +80,8 @@ class ExperimentCli : public ::testing::Test {
 
   /// The tiny fine plan: one object, both methods, 2 trials each (two initial positions).
   std::vector<std::string> tiny_fine(const std::string& db, int jobs) const {
-    return {"experiment", "fine", "--objects", "cuboid", "--trials", "2", "--seed", "11",
-            "--jobs", std::to_string(jobs), "--db", (dir_ / db).string(), "--json"};
+    return {"experiment", "fine",   "--objects",          "cuboid", "--trials",           "2",     "--seed",
+            "11",         "--jobs", std::to_string(jobs), "--db",   (dir_ / db).string(), "--json"};
   }
   fs::path dir_;
 };
@@ -106,10 +106,26 @@ nlohmann::json trial_results(const fs::path& dir, const std::string& db, std::in
   nlohmann::json kept = nlohmann::json::array();
   for (const auto& row : rows.is_object() && rows.contains("rows") ? rows["rows"] : rows) {
     nlohmann::json k;
-    for (const char* key : {"trial_index", "method", "object", "position_index", "orientation_index", "seed",
-                            "initial_x_mm", "initial_y_mm", "initial_theta_deg", "final_x_mm", "final_y_mm",
-                            "final_theta_deg", "error_x_mm", "error_y_mm", "error_theta_deg", "status", "reason",
-                            "sim_time_s", "ticks", "pushes"}) {
+    for (const char* key : {"trial_index",
+                            "method",
+                            "object",
+                            "position_index",
+                            "orientation_index",
+                            "seed",
+                            "initial_x_mm",
+                            "initial_y_mm",
+                            "initial_theta_deg",
+                            "final_x_mm",
+                            "final_y_mm",
+                            "final_theta_deg",
+                            "error_x_mm",
+                            "error_y_mm",
+                            "error_theta_deg",
+                            "status",
+                            "reason",
+                            "sim_time_s",
+                            "ticks",
+                            "pushes"}) {
       k[key] = row.contains(key) ? row[key] : nlohmann::json("missing");
     }
     kept.push_back(k);
@@ -137,10 +153,11 @@ TEST_F(ExperimentCli, AFaultKeepsTheTicksAndSimulatedTimeReached) {
   {
     std::FILE* f = std::fopen(tree.string().c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fputs("<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\"><BehaviorTree ID=\"Main\"><Sequence>"
-               "<Scripted statuses=\"RUNNING;RUNNING;RUNNING;SUCCESS\"/><Script code=\"y := missing\"/>"
-               "</Sequence></BehaviorTree></root>\n",
-               f);
+    std::fputs(
+        "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\"><BehaviorTree ID=\"Main\"><Sequence>"
+        "<Scripted statuses=\"RUNNING;RUNNING;RUNNING;SUCCESS\"/><Script code=\"y := missing\"/>"
+        "</Sequence></BehaviorTree></root>\n",
+        f);
     std::fclose(f);
   }
   for (int jobs : {1, 2}) {
@@ -228,9 +245,10 @@ TEST_F(ExperimentCli, FrictionSweepRunsTheFourCornersAndBadFrictionExitsTwo) {
   }
   // The corners differ: friction reaches the trials.
   EXPECT_NE(corner_x(j, 0), corner_x(j, 3));
-  for (const std::vector<std::string>& bad :
-       {std::vector<std::string>{"--friction", "0.065"}, {"--friction", "0,0.3"},
-        {"--friction-sweep", "--friction", "0.1,0.3"}, {"--friction-sweep", "--shard", "1/2"}}) {
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--friction", "0.065"},
+                                              {"--friction", "0,0.3"},
+                                              {"--friction-sweep", "--friction", "0.1,0.3"},
+                                              {"--friction-sweep", "--shard", "1/2"}}) {
     std::vector<std::string> args{"experiment", "fine", "--objects", "cuboid", "--trials", "1", "--no-db"};
     args.insert(args.end(), bad.begin(), bad.end());
     const Result r = run_c2f(args, dir_);
@@ -273,9 +291,9 @@ TEST_F(ExperimentCli, PrintedTableIsTheDatabaseSummaryWithThePaperBeside) {
   const Result summary = run_c2f({"db", "summary", "--table", "3", "--run", "1", "--db", db}, dir_);
   ASSERT_EQ(summary.exit_code, 0) << summary.err;
   EXPECT_NE(r.out.find(summary.out), std::string::npos) << r.out << "\n---\n" << summary.out;
-  const Result with_paper = run_c2f({"experiment", "fine", "--objects", "cuboid", "--trials", "2", "--seed", "11",
-                                     "--jobs", "2", "--no-db"},
-                                    dir_);
+  const Result with_paper =
+      run_c2f({"experiment", "fine", "--objects", "cuboid", "--trials", "2", "--seed", "11", "--jobs", "2", "--no-db"},
+              dir_);
   ASSERT_EQ(with_paper.exit_code, 0) << with_paper.err;
   EXPECT_NE(with_paper.out.find("\n  paper  "), std::string::npos) << with_paper.out;
   EXPECT_NE(with_paper.out.find("6.0 ± 3.1"), std::string::npos) << with_paper.out;
@@ -348,7 +366,8 @@ TEST_F(ExperimentCli, ShardsMergedAreTheUnshardedRun) {
   EXPECT_NE(summary_json(dir_, "merged.db").find("\"object\""), std::string::npos);
 
   // The run rows record the shard and the command.
-  const Result runs = run_c2f({"db", "export", "--table", "runs", "--json", "--db", (dir_ / "shard2.db").string()}, dir_);
+  const Result runs =
+      run_c2f({"db", "export", "--table", "runs", "--json", "--db", (dir_ / "shard2.db").string()}, dir_);
   ASSERT_EQ(runs.exit_code, 0) << runs.err;
   EXPECT_NE(runs.out.find("--shard 2/3"), std::string::npos) << runs.out;
   EXPECT_NE(runs.out.find("\"shard_count\": 3"), std::string::npos) << runs.out;
@@ -406,14 +425,15 @@ TEST_F(ExperimentCli, SlurmScriptsSubmitOnlyUnfinishedShardsAndMergeToTheUnshard
   fs::create_directories(dir_ / "bin");
   {
     std::ofstream sbatch(dir_ / "bin" / "sbatch");
-    sbatch << "#!/bin/sh\necho \"$@\" >>" << quote((dir_ / "sbatch.log").string())
-           << "\necho $((100 + $(wc -l <" << quote((dir_ / "sbatch.log").string()) << ")))\n";
+    sbatch << "#!/bin/sh\necho \"$@\" >>" << quote((dir_ / "sbatch.log").string()) << "\necho $((100 + $(wc -l <"
+           << quote((dir_ / "sbatch.log").string()) << ")))\n";
   }
   fs::permissions(dir_ / "bin" / "sbatch", fs::perms::owner_all);
   const std::string env = "PATH=" + quote((dir_ / "bin").string()) + ":\"$PATH\"";
   const fs::path sweep = dir_ / "sweep";
-  const std::vector<std::string> args{"experiment", "fine", "--objects", "cuboid", "--trials", "2", "--seed", "11",
-                                      "--slurm", sweep.string(), "--shards", "2", "--submit", "--json"};
+  const std::vector<std::string> args{"experiment", "fine",   "--objects", "cuboid",  "--trials",
+                                      "2",          "--seed", "11",        "--slurm", sweep.string(),
+                                      "--shards",   "2",      "--submit",  "--json"};
   nlohmann::json j = parse(run_c2f(args, dir_, env));
   EXPECT_EQ(j["array_job"], "101");
   EXPECT_EQ(j["merge_job"], "102");
@@ -426,7 +446,8 @@ TEST_F(ExperimentCli, SlurmScriptsSubmitOnlyUnfinishedShardsAndMergeToTheUnshard
     std::getline(log, first);
     std::getline(log, second);
     EXPECT_EQ(first, "--parsable --array=1-2 " + (sweep / "array.sbatch").string());
-    EXPECT_EQ(second, "--parsable --dependency=afterok:101 --kill-on-invalid-dep=yes " + (sweep / "merge.sbatch").string());
+    EXPECT_EQ(second,
+              "--parsable --dependency=afterok:101 --kill-on-invalid-dep=yes " + (sweep / "merge.sbatch").string());
   }
   EXPECT_EQ(run_shell("SLURM_ARRAY_TASK_ID=1 bash " + quote((sweep / "array.sbatch").string()), dir_), 0);
   EXPECT_EQ(run_shell("SLURM_ARRAY_TASK_ID=1 bash " + quote((sweep / "array.sbatch").string()), dir_), 0);  // no-op

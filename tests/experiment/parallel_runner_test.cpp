@@ -77,12 +77,14 @@ TEST(ParallelRunner, DeliversInPlanOrderWithTheSameOutcomesForAnyJobs) {
   std::vector<Row> serial, parallel;
   std::set<std::string> serial_pids, parallel_pids;
   run_trials(plan, 1, run, lost_outcome, [&](const TrialSpec& s, TrialOutcome&& o) {
-    serial.emplace_back(s.index, *o.result.error_x_mm, o.samples.size(), o.samples.empty() ? 0.0 : o.samples.back().time_s);
+    serial.emplace_back(s.index, *o.result.error_x_mm, o.samples.size(),
+                        o.samples.empty() ? 0.0 : o.samples.back().time_s);
     serial_pids.insert(o.result.reason);
   });
   run_trials(plan, 4, run, lost_outcome, [&](const TrialSpec& s, TrialOutcome&& o) {
     EXPECT_EQ(o.info.trial_index, s.index);
-    parallel.emplace_back(s.index, *o.result.error_x_mm, o.samples.size(), o.samples.empty() ? 0.0 : o.samples.back().time_s);
+    parallel.emplace_back(s.index, *o.result.error_x_mm, o.samples.size(),
+                          o.samples.empty() ? 0.0 : o.samples.back().time_s);
     parallel_pids.insert(o.result.reason);
   });
   ASSERT_EQ(serial.size(), plan.size());
@@ -120,11 +122,12 @@ TEST(ParallelRunner, AnErrorStopsTheRunAndPropagates) {
   EXPECT_LT(log.count(), 40u);
 
   delivered = 0;
-  EXPECT_THROW(run_trials(plan, 2, [](const TrialSpec&) { return TrialOutcome{}; }, lost_outcome,
-                          [&](const TrialSpec& s, TrialOutcome&&) {
-                            if (s.index == 3) throw std::runtime_error("database full");
-                            ++delivered;
-                          }),
+  EXPECT_THROW(run_trials(
+                   plan, 2, [](const TrialSpec&) { return TrialOutcome{}; }, lost_outcome,
+                   [&](const TrialSpec& s, TrialOutcome&&) {
+                     if (s.index == 3) throw std::runtime_error("database full");
+                     ++delivered;
+                   }),
                std::runtime_error);
   EXPECT_EQ(delivered, 3);
 }
@@ -143,8 +146,8 @@ TEST(ParallelRunner, AWorkerThatDiesMakesItsTrialLostAndTheRunGoesOn) {
   std::vector<std::string> reasons;
   run_trials(plan, 2, run, lost_outcome, [&](const TrialSpec& s, TrialOutcome&& o) {
     EXPECT_EQ(o.info.trial_index, s.index);
-    EXPECT_EQ(o.result.status, s.index == 3 || s.index == 6 || s.index == 8 ? db::TrialStatus::kFault
-                                                                           : db::TrialStatus::kSuccess);
+    EXPECT_EQ(o.result.status,
+              s.index == 3 || s.index == 6 || s.index == 8 ? db::TrialStatus::kFault : db::TrialStatus::kSuccess);
     reasons.push_back(o.result.reason);
   });
   ASSERT_EQ(reasons.size(), plan.size());

@@ -132,7 +132,8 @@ TEST(PortOverrides, SetsDeclaredPortsOnlyWhereAbsent) {
   const std::string xml = R"(<root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T"><Sequence>
       <CoarseReach/><PushStage1 target="1;2;3"/><Action ID="PushStage2" target="1;2;3"/>
       <PushStage3 target="1;2;3" tactile="geometric"/><Retract/></Sequence></BehaviorTree></root>)";
-  const auto out = apply_port_overrides(xml, "t.xml", factory, {{"tactile", "learned"}, {"vision", "learned"}, {"nope", "x"}});
+  const auto out =
+      apply_port_overrides(xml, "t.xml", factory, {{"tactile", "learned"}, {"vision", "learned"}, {"nope", "x"}});
   EXPECT_EQ(out.applied, (std::vector<int>{2, 1, 0}));
   EXPECT_NE(out.xml.find(R"(<PushStage1 target="1;2;3" tactile="learned"/>)"), std::string::npos) << out.xml;
   EXPECT_NE(out.xml.find(R"(ID="PushStage2" target="1;2;3" tactile="learned")"), std::string::npos) << out.xml;

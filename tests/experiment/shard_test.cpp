@@ -25,7 +25,8 @@ TEST(ShardSpec, ParsesKOverNAndRefusesTheRest) {
   EXPECT_EQ(s.count, 4);
   EXPECT_EQ(to_string(s), "2/4");
   EXPECT_EQ(parse_shard_spec("1/1").count, 1);
-  for (const char* bad : {"0/4", "5/4", "4", "/4", "2/", "a/b", "2/4x", "-1/4", "1/0", " 1/2", "2/4/8", "1/99999999999"}) {
+  for (const char* bad :
+       {"0/4", "5/4", "4", "/4", "2/", "a/b", "2/4x", "-1/4", "1/0", " 1/2", "2/4/8", "1/99999999999"}) {
     EXPECT_THROW(parse_shard_spec(bad), ExperimentBadInput) << bad;
   }
   try {
@@ -36,8 +37,8 @@ TEST(ShardSpec, ParsesKOverNAndRefusesTheRest) {
 }
 
 TEST(ShardPlan, TheShardsCoverThePlanExactlyOnceWithTheSameTrials) {
-  const std::vector<TrialSpec> plan = fine_plan({"cuboid", "hexagon", "octagon"}, {"single", "multi"}, 10,
-                                                three_positions(), 7);
+  const std::vector<TrialSpec> plan =
+      fine_plan({"cuboid", "hexagon", "octagon"}, {"single", "multi"}, 10, three_positions(), 7);
   ASSERT_EQ(plan.size(), 60u);
   for (const int n : {1, 2, 3, 4, 7, 60, 61}) {
     std::map<int, int> times;
@@ -91,9 +92,9 @@ TEST(SlurmScripts, OneTaskPerShardIntoItsDatabaseWithResumeThenAMerge) {
   s.partition = "short";
   s.time_limit = "01:00:00";
   const std::string array = array_script(s);
-  for (const char* line : {"#!/bin/bash\n", "#SBATCH --array=1-4\n", "#SBATCH --partition=short\n",
-                           "#SBATCH --time=01:00:00\n", "#SBATCH --cpus-per-task=2\n",
-                           "#SBATCH --output=/scratch/sweep/shard_%a.out\n", "K=${SLURM_ARRAY_TASK_ID:?"}) {
+  for (const char* line :
+       {"#!/bin/bash\n", "#SBATCH --array=1-4\n", "#SBATCH --partition=short\n", "#SBATCH --time=01:00:00\n",
+        "#SBATCH --cpus-per-task=2\n", "#SBATCH --output=/scratch/sweep/shard_%a.out\n", "K=${SLURM_ARRAY_TASK_ID:?"}) {
     EXPECT_NE(array.find(line), std::string::npos) << line << "\n" << array;
   }
   EXPECT_NE(array.find("exec '/opt/c2f/bin/c2f' 'experiment' 'fine' '--objects' 'cuboid' '--trials' '10' '--set' "

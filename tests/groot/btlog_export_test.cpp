@@ -24,9 +24,9 @@ class LoggedTrial : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     db_ = (dir_->path() / "trials.db").string();
-    const CommandResult r = run_c2f({"run", std::string(C2F_SOURCE_DIR) + "/trees/examples/hello.xml", "--backend",
-                                     "sim", "--scene", std::string(C2F_SOURCE_DIR) + "/sim/scenes/push_single.xml",
-                                     "--db", db_});
+    const CommandResult r =
+        run_c2f({"run", std::string(C2F_SOURCE_DIR) + "/trees/examples/hello.xml", "--backend", "sim", "--scene",
+                 std::string(C2F_SOURCE_DIR) + "/sim/scenes/push_single.xml", "--db", db_});
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   }
   static void TearDownTestSuite() {

@@ -25,10 +25,20 @@ TEST(TreeCommand, SvgHasEveryNodeWithItsNameAndPorts) {
     titles.push_back(g->FirstChildElement("text")->GetText());
     EXPECT_EQ(g->Attribute("data-status"), nullptr);
   }
-  const std::vector<std::string> expected = {
-      "Sequence \"hello\"", "Script \"init\"", "Repeat \"three_pushes\"", "Sequence", "Scripted \"push\"", "Script",
-      "ScriptCondition \"counted\"", "Fallback \"place\"", "AlwaysFailure \"grasp\"", "SubTree Slide", "Sequence",
-      "Scripted \"slide\"", "AlwaysSuccess \"never_skipped\"", "AlwaysFailure \"skipped\""};
+  const std::vector<std::string> expected = {"Sequence \"hello\"",
+                                             "Script \"init\"",
+                                             "Repeat \"three_pushes\"",
+                                             "Sequence",
+                                             "Scripted \"push\"",
+                                             "Script",
+                                             "ScriptCondition \"counted\"",
+                                             "Fallback \"place\"",
+                                             "AlwaysFailure \"grasp\"",
+                                             "SubTree Slide",
+                                             "Sequence",
+                                             "Scripted \"slide\"",
+                                             "AlwaysSuccess \"never_skipped\"",
+                                             "AlwaysFailure \"skipped\""};
   EXPECT_EQ(titles, expected);
   std::ifstream in(svg);
   const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

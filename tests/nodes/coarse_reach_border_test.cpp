@@ -32,10 +32,12 @@ TEST(VisiblePartCentre, OfADiscCutByTheBorderLiesInsideItAndBringsItWhollyIntoVi
   const Eigen::Vector3d centre_T(0.42, 0.0, top_m);
   const Eigen::Isometry3d X_CameraTable = perception::camera_pose(camera, X_TableFlange).inverse();
   const auto centre_px = geometry::project(camera.intrinsics, X_CameraTable * centre_T);
-  const auto rim_px = geometry::project(camera.intrinsics, X_CameraTable * (centre_T + Eigen::Vector3d(0, radius_m, 0)));
+  const auto rim_px =
+      geometry::project(camera.intrinsics, X_CameraTable * (centre_T + Eigen::Vector3d(0, radius_m, 0)));
   ASSERT_TRUE(centre_px && rim_px);
   cv::Mat mask = cv::Mat::zeros(256, 256, CV_8UC1);
-  cv::circle(mask, cv::Point(static_cast<int>(std::lround(centre_px->x())), static_cast<int>(std::lround(centre_px->y()))),
+  cv::circle(mask,
+             cv::Point(static_cast<int>(std::lround(centre_px->x())), static_cast<int>(std::lround(centre_px->y()))),
              static_cast<int>(std::lround((*rim_px - *centre_px).norm())), cv::Scalar(255), cv::FILLED);
   const auto blob = perception::select_blob(mask);
   ASSERT_TRUE(blob);
@@ -105,8 +107,10 @@ TEST(CoarseReachCutByTheBorderFails, WhenTheMoveToSeeItWholeIsOutsideTheWorkspac
   h.load("<CoarseReach look_from=\"370;0;250;0\"/>");
   ASSERT_EQ(h.run(), NodeStatus::kFailure);
   std::printf("[ reason   ] %s\n", h.context().last_failure.c_str());
-  EXPECT_NE(h.context().last_failure.find("cut by the camera image border"), std::string::npos) << h.context().last_failure;
-  EXPECT_NE(h.context().last_failure.find("move 1 of 3 to see it whole"), std::string::npos) << h.context().last_failure;
+  EXPECT_NE(h.context().last_failure.find("cut by the camera image border"), std::string::npos)
+      << h.context().last_failure;
+  EXPECT_NE(h.context().last_failure.find("move 1 of 3 to see it whole"), std::string::npos)
+      << h.context().last_failure;
   EXPECT_NE(h.context().last_failure.find("outside the workspace"), std::string::npos) << h.context().last_failure;
 }
 
@@ -119,7 +123,8 @@ TEST(CoarseReachCutByTheBorderFails, AfterThreeMovesWhenTheObjectFillsTheView) {
   h.load("<CoarseReach look_from=\"270;0;115;90\" bottleneck_height_mm=\"100\"/>");
   ASSERT_EQ(h.run(), NodeStatus::kFailure);
   std::printf("[ reason   ] %s\n", h.context().last_failure.c_str());
-  EXPECT_NE(h.context().last_failure.find("cut by the camera image border after 3 moves"), std::string::npos) << h.context().last_failure;
+  EXPECT_NE(h.context().last_failure.find("cut by the camera image border after 3 moves"), std::string::npos)
+      << h.context().last_failure;
 }
 
 }  // namespace

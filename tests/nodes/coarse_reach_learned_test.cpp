@@ -44,11 +44,11 @@ TEST_P(CoarseReachLearned, EndsWithThePoseWithin2mmAnd2deg) {
   const auto theta_error_rad =
       geometry::symmetric_angle_error(pose.theta_rad, truth.theta_rad, 2 * geometry::kPi / c.faces);
   ASSERT_TRUE(theta_error_rad.has_value());
-  std::printf("[ measured ] %s at %.1f;%.1f;%.1f from %s: position error %.2f mm, orientation error %.2f deg; "
-              "size %.2f x %.2f x %.2f mm, faces %d\n",
-              c.object, m_to_mm(truth.x_m), m_to_mm(truth.y_m), rad_to_deg(truth.theta_rad), c.look_from,
-              position_error_mm, rad_to_deg(*theta_error_rad), m_to_mm(size.length_m), m_to_mm(size.width_m),
-              m_to_mm(size.height_m), size.faces);
+  std::printf(
+      "[ measured ] %s at %.1f;%.1f;%.1f from %s: position error %.2f mm, orientation error %.2f deg; "
+      "size %.2f x %.2f x %.2f mm, faces %d\n",
+      c.object, m_to_mm(truth.x_m), m_to_mm(truth.y_m), rad_to_deg(truth.theta_rad), c.look_from, position_error_mm,
+      rad_to_deg(*theta_error_rad), m_to_mm(size.length_m), m_to_mm(size.width_m), m_to_mm(size.height_m), size.faces);
   EXPECT_LT(position_error_mm, 2.0);
   EXPECT_LT(std::abs(rad_to_deg(*theta_error_rad)), 2.0);
   EXPECT_EQ(size.faces, c.faces);
@@ -61,13 +61,14 @@ TEST_P(CoarseReachLearned, EndsWithThePoseWithin2mmAnd2deg) {
   EXPECT_NEAR(m_to_mm(ee.z_m), 140.0, 10.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Objects, CoarseReachLearned,
-    ::testing::Values(LearnedCase{"cuboid", 4, {0.27, 0.05, deg_to_rad(10)}, "300;0;250;0"},
-                      LearnedCase{"cuboid", 4, {0.32, -0.04, deg_to_rad(-35)}, "300;-20;260;40"},
-                      LearnedCase{"hexagon", 6, {0.27, 0.05, deg_to_rad(10)}, "300;0;250;0"},
-                      LearnedCase{"hexagon", 6, {0.32, -0.04, deg_to_rad(-35)}, "300;-20;260;40"}),
-    [](const auto& info) { return std::string(info.param.object) + "_" + std::to_string(info.index); });
+INSTANTIATE_TEST_SUITE_P(Objects, CoarseReachLearned,
+                         ::testing::Values(LearnedCase{"cuboid", 4, {0.27, 0.05, deg_to_rad(10)}, "300;0;250;0"},
+                                           LearnedCase{"cuboid", 4, {0.32, -0.04, deg_to_rad(-35)}, "300;-20;260;40"},
+                                           LearnedCase{"hexagon", 6, {0.27, 0.05, deg_to_rad(10)}, "300;0;250;0"},
+                                           LearnedCase{"hexagon", 6, {0.32, -0.04, deg_to_rad(-35)}, "300;-20;260;40"}),
+                         [](const auto& info) {
+                           return std::string(info.param.object) + "_" + std::to_string(info.index);
+                         });
 
 /// Runs CoarseReach vision="learned" with models from `models_dir`; returns the failure reason
 /// (empty when it did not fail).

@@ -31,10 +31,11 @@ TEST_P(CoarseReachRound, ReportsTheCataloguesDiameterAndTheCentre) {
   const auto pose = h.get<geometry::Pose2>("object_pose");
   const auto size = h.get<ObjectSize>("object_size");
   const double position_error_mm = m_to_mm((h.object_pose().position() - pose.position()).norm());
-  std::printf("[ measured ] %s from %s: length %.2f width %.2f height %.2f mm (faces %d), position error %.2f mm; "
-              "catalogue diameter %.1f height %.1f mm\n",
-              GetParam().object, GetParam().look_from, m_to_mm(size.length_m), m_to_mm(size.width_m),
-              m_to_mm(size.height_m), size.faces, position_error_mm, m_to_mm(2 * spec.radius_m), m_to_mm(spec.height_m));
+  std::printf(
+      "[ measured ] %s from %s: length %.2f width %.2f height %.2f mm (faces %d), position error %.2f mm; "
+      "catalogue diameter %.1f height %.1f mm\n",
+      GetParam().object, GetParam().look_from, m_to_mm(size.length_m), m_to_mm(size.width_m), m_to_mm(size.height_m),
+      size.faces, position_error_mm, m_to_mm(2 * spec.radius_m), m_to_mm(spec.height_m));
   EXPECT_EQ(size.faces, 0) << "a round outline has no face to push on";
   EXPECT_NEAR(m_to_mm(size.width_m), m_to_mm(2 * spec.radius_m), 2.0);
   EXPECT_NEAR(m_to_mm(size.length_m), m_to_mm(2 * spec.radius_m), 2.0);

@@ -119,7 +119,8 @@ TEST(ContinuousPush, PushesAsFastAsTheDiscreteMode) {
     duration_s[i] = run.samples.times_s.back() - run.samples.times_s.front();
   }
   EXPECT_GT(duration_s[0], 1.0);
-  EXPECT_NEAR(duration_s[1] / duration_s[0], 1.0, 0.2) << duration_s[0] << " s discrete, " << duration_s[1] << " s continuous";
+  EXPECT_NEAR(duration_s[1] / duration_s[0], 1.0, 0.2)
+      << duration_s[0] << " s discrete, " << duration_s[1] << " s continuous";
 }
 
 TEST(ContinuousPush, HaltingStopsTheArmUnderWay) {
@@ -158,9 +159,10 @@ TEST(ContinuousPush, ABackendWithoutAVelocityModeFailsTheFirstPushWithTheReason)
   h.set("object_size", "50;50;50");
   h.load("<Sequence><MoveTo pose=\"200;0;70;0\"/><PushStage1 target=\"380;0;0\" push=\"continuous\"/></Sequence>");
   ASSERT_EQ(h.run(), NodeStatus::kFailure);
-  EXPECT_NE(h.context().last_failure.find(
-                "PushStage1: push = \"continuous\": velocity command refused: this backend has no continuous velocity mode"),
-            std::string::npos)
+  EXPECT_NE(
+      h.context().last_failure.find(
+          "PushStage1: push = \"continuous\": velocity command refused: this backend has no continuous velocity mode"),
+      std::string::npos)
       << h.context().last_failure;
   EXPECT_FALSE(h.robot().is_moving());
 }

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
 #include "geometry/units.hpp"
 #include "nodes/learned_coarse_loop.hpp"
 #include "nodes/vision.hpp"
 #include "perception/segmentation.hpp"
-#include <opencv2/imgproc.hpp>
 #include "skill_harness.hpp"
 
 namespace c2f::nodes::testing {

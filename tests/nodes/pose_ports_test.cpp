@@ -46,8 +46,8 @@ TEST(PosePorts, ObjectSizeCarriesItsFaces) {
 }  // namespace c2f::nodes
 
 TEST(PosePorts, SphereIsRoundAtItsCentreHeightOrConfirmed) {
-  using c2f::nodes::ObjectSize;
   using c2f::nodes::is_sphere;
+  using c2f::nodes::ObjectSize;
   EXPECT_TRUE(is_sphere(ObjectSize{0.076, 0.076, 0.076, 0}));   // CoarseReach's confirmed sphere
   EXPECT_TRUE(is_sphere(ObjectSize{0.078, 0.078, 0.040, 0}));   // a disc read at its centre's height
   EXPECT_FALSE(is_sphere(ObjectSize{0.066, 0.066, 0.058, 0}));  // the can: its top at 1.76 radii

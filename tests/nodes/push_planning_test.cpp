@@ -56,8 +56,7 @@ TEST(FirstReachablePlan, TakesTheNextDirectionWhenTheContactPoseItselfIsOutOfRea
 TEST(FirstReachablePlan, KeepsTheFullStandoffWhenItIsReached) {
   const nodes::SkillWorkspace workspace;
   const geometry::Pose2 cube{0.33, 0.0, 0.0};
-  const nodes::ReachablePlan chosen =
-      nodes::first_reachable_plan(kHome, cube, kCube, {0.0}, mg400_params(), workspace);
+  const nodes::ReachablePlan chosen = nodes::first_reachable_plan(kHome, cube, kCube, {0.0}, mg400_params(), workspace);
   EXPECT_NEAR(chosen.plan.contact_pose.x_m - chosen.plan.pre_contact_pose.x_m, 0.01, 1e-9);
 }
 

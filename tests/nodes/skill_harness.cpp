@@ -44,8 +44,8 @@ void SkillHarness::make_context() {
 }
 
 void SkillHarness::load(const std::string& body) {
-  const std::string xml = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\">" + body +
-                          "</BehaviorTree></root>";
+  const std::string xml =
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"T\"><BehaviorTree ID=\"T\">" + body + "</BehaviorTree></root>";
   tree_ = std::make_unique<bt::Tree>(factory_->create_tree_from_text(xml, "<test>", root_));
 }
 

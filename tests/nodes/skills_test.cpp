@@ -59,8 +59,8 @@ TEST_P(InitialPushPoseFor, PicksThePapersFaceAndTouchesWithoutMovingTheObject) {
 // Targets in each quadrant around the object at (300, 0): push along the axis with the larger
 // distance, toward the target.
 INSTANTIATE_TEST_SUITE_P(Quadrants, InitialPushPoseFor,
-                         ::testing::Values(Quadrant{"380;30;0", 0}, Quadrant{"330;90;0", 90}, Quadrant{"220;-30;0", 180},
-                                           Quadrant{"320;-100;0", -90}));
+                         ::testing::Values(Quadrant{"380;30;0", 0}, Quadrant{"330;90;0", 90},
+                                           Quadrant{"220;-30;0", 180}, Quadrant{"320;-100;0", -90}));
 
 TEST(PushStages, Stage1BringsTheObjectWithinTheRadius) {
   SkillHarness h(kScene, {0.27, 0.03, 0.0});
@@ -86,8 +86,9 @@ TEST(PushStages, Stage2FromAVisionPoseApproachesTheFaceFirst) {
   // (-y): stage 2 must still go to the face opposite the line first, then push onto the line.
   SkillHarness h(kScene, {0.30, 0.04, 0.0});
   h.set("object_size", "50;50;50");
-  h.load("<Sequence><MoveTo pose=\"300;150;150;-90\"/>"
-         "<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\"/></Sequence>");
+  h.load(
+      "<Sequence><MoveTo pose=\"300;150;150;-90\"/>"
+      "<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\"/></Sequence>");
   ASSERT_EQ(h.run(), NodeStatus::kSuccess) << h.context().last_failure;
   EXPECT_LT(std::abs(h.object_pose().y_m) * 1e3, 3.0);
 }
@@ -98,8 +99,10 @@ TEST(PushStages, Stage2LeavesAnObjectAloneNearTheLineOrOnTheForbiddenSide) {
   for (const std::string ports : {"skip_within_mm=\"50\"", "push_side=\"right\""}) {
     SkillHarness h(kScene, {0.30, 0.04, 0.0});
     h.set("object_size", "50;50;50");
-    h.load("<Sequence><MoveTo pose=\"300;150;150;-90\"/>"
-           "<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\" " + ports + "/></Sequence>");
+    h.load(
+        "<Sequence><MoveTo pose=\"300;150;150;-90\"/>"
+        "<PushStage2 target=\"380;0;0\" start_estimate=\"300;40;0\" " +
+        ports + "/></Sequence>");
     ASSERT_EQ(h.run(), NodeStatus::kSuccess) << ports << ": " << h.context().last_failure;
     EXPECT_LT(distance_mm(h.object_pose(), {0.30, 0.04}), 0.5) << ports;
   }
@@ -152,7 +155,8 @@ TEST(Failures, TargetOutsideTheWorkspaceFailsAtOnceWithTheReason) {
     h.set("object_size", "50;50;50");
     h.load(std::string("<") + skill + " target=\"700;0;0\"/>");
     EXPECT_EQ(h.tick(), NodeStatus::kFailure) << skill;
-    EXPECT_NE(h.context().last_failure.find(std::string(skill) + ": target"), std::string::npos) << h.context().last_failure;
+    EXPECT_NE(h.context().last_failure.find(std::string(skill) + ": target"), std::string::npos)
+        << h.context().last_failure;
     EXPECT_NE(h.context().last_failure.find("outside the workspace"), std::string::npos) << h.context().last_failure;
   }
 }
@@ -176,8 +180,9 @@ TEST(Failures, AnObjectThatDoesNotGiveWayIsBackedOffFromNotPressedIn) {
   SkillHarness h("sim/scenes/box_packing.xml", {{"cuboid", {0.305, -0.105, 0.0}}});
   h.set("object_pose", "305;-105;0");
   h.set("object_size", "50;50;50");
-  h.load("<Sequence><InitialPushPose target=\"400;-105;0\"/>"
-         "<PushStage1 target=\"400;-105;0\" radius_mm=\"5\"/></Sequence>");
+  h.load(
+      "<Sequence><InitialPushPose target=\"400;-105;0\"/>"
+      "<PushStage1 target=\"400;-105;0\" radius_mm=\"5\"/></Sequence>");
   ASSERT_EQ(h.run(), NodeStatus::kFailure);
   EXPECT_NE(h.context().last_failure.find("PushStage1: the object does not give way"), std::string::npos)
       << h.context().last_failure;
@@ -189,8 +194,9 @@ TEST(Failures, AnObjectThatDoesNotGiveWayIsBackedOffFromNotPressedIn) {
 TEST(Failures, WithoutARobotTheSkillFailsWithAReason) {
   bt::Factory factory;
   register_skills(factory, nullptr);
-  bt::Tree tree = factory.create_tree_from_text(
-      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><Retract/></BehaviorTree></root>", "<test>");
+  bt::Tree tree =
+      factory.create_tree_from_text("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><Retract/></BehaviorTree></root>",
+                                    "<test>");
   EXPECT_EQ(tree.tick_once(), NodeStatus::kFailure);
 }
 

@@ -18,14 +18,12 @@ namespace {
 
 const sim::ObjectSpec& object(const std::string& name) {
   static const sim::Catalogue catalogue = sim::load_catalogue(C2F_SOURCE_DIR "/sim/objects.xml");
-  static const sim::Catalogue unseen =
-      sim::load_catalogue(C2F_SOURCE_DIR "/tests/perception/data/unseen_objects.xml");
+  static const sim::Catalogue unseen = sim::load_catalogue(C2F_SOURCE_DIR "/tests/perception/data/unseen_objects.xml");
   const sim::ObjectSpec* spec = catalogue.find(name);
   if (!spec) spec = unseen.find(name);
   if (!spec) throw std::runtime_error("no catalogue object " + name);
   return *spec;
 }
-
 
 /// `spec` at (0.3, 0.02, yaw) seen from above its centre, camera yawed by `ee_r_rad`.
 perception::ObjectObservation look_at(const sim::ObjectSpec& spec, double yaw_rad, double ee_r_rad,

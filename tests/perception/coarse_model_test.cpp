@@ -21,17 +21,15 @@ TEST(CoarseModel, LabelRoundTripKeepsTheRectangleAngle) {
     EXPECT_NEAR(back.dx_m, t.dx_m, 1e-6);
     EXPECT_NEAR(back.dy_m, t.dy_m, 1e-6);
     EXPECT_NEAR(back.dz_m, t.dz_m, 1e-6);
-    EXPECT_NEAR(*c2f::geometry::symmetric_angle_error(back.dtheta_rad, t.dtheta_rad,
-                                                      c2f::geometry::kPi / 2),
-                0.0, 1e-6);
+    EXPECT_NEAR(*c2f::geometry::symmetric_angle_error(back.dtheta_rad, t.dtheta_rad, c2f::geometry::kPi / 2), 0.0,
+                1e-6);
   }
 }
 
 TEST(CoarseModel, FeaturesDescribeTheBlobInTheFlangeFrame) {
   const auto camera = synth::test_camera();
   const c2f::geometry::Pose4 ee{0, 0, 0.2, 0};
-  const cv::Mat image = synth::render_box_top(camera, ee, {0.03, 0.02, deg_to_rad(20)}, 0.04,
-                                                0.03, 0.0);
+  const cv::Mat image = synth::render_box_top(camera, ee, {0.03, 0.02, deg_to_rad(20)}, 0.04, 0.03, 0.0);
   const auto f = coarse_features(image, camera.intrinsics, 0.2);
   ASSERT_TRUE(f);
   ASSERT_EQ(f->cols, kCoarseFeatureCount);

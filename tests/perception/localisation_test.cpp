@@ -30,10 +30,8 @@ TEST(Localisation, ImageAxesFollowTheFlange) {
   // An object in front of the flange (+x) appears right of centre; to its left (+y), above.
   const auto camera = synth::test_camera();
   const Pose4 ee{0.0, 0.0, 0.2, 0.0};
-  const auto right = select_blob(segment_objects(
-      synth::render_box_top(camera, ee, {0.03, 0.0, 0.0}, 0.02, 0.02, 0.0)));
-  const auto up = select_blob(segment_objects(
-      synth::render_box_top(camera, ee, {0.0, 0.03, 0.0}, 0.02, 0.02, 0.0)));
+  const auto right = select_blob(segment_objects(synth::render_box_top(camera, ee, {0.03, 0.0, 0.0}, 0.02, 0.02, 0.0)));
+  const auto up = select_blob(segment_objects(synth::render_box_top(camera, ee, {0.0, 0.03, 0.0}, 0.02, 0.02, 0.0)));
   ASSERT_TRUE(right && up);
   EXPECT_GT(right->centroid_px.x, 140);
   EXPECT_LT(up->centroid_px.y, 116);
@@ -54,8 +52,8 @@ TEST(Localisation, RecoversPoseAndSizeOfABoxTop) {
       EXPECT_NEAR(obs.pose.y_m, object.y_m, 3e-4) << yaw_deg;
       EXPECT_NEAR(obs.length_m, 0.05, 5e-4) << yaw_deg;
       EXPECT_NEAR(obs.width_m, 0.03, 5e-4) << yaw_deg;
-      EXPECT_NEAR(*c2f::geometry::symmetric_angle_error(obs.pose.theta_rad, object.theta_rad, kPi),
-                  0.0, deg_to_rad(0.8))
+      EXPECT_NEAR(*c2f::geometry::symmetric_angle_error(obs.pose.theta_rad, object.theta_rad, kPi), 0.0,
+                  deg_to_rad(0.8))
           << yaw_deg;
     }
   }
@@ -67,8 +65,7 @@ TEST(Localisation, TopHeightFromApparentSizeDuringDescent) {
   std::vector<ApparentSize> views;
   for (double z : {0.30, 0.25, 0.20, 0.15, 0.11}) {
     const Pose4 ee{0.0, 0.0, z, 0.0};
-    const auto blob = select_blob(segment_objects(
-        synth::render_box_top(camera, ee, {0.0, 0.0, 0.3}, 0.05, 0.05, top)));
+    const auto blob = select_blob(segment_objects(synth::render_box_top(camera, ee, {0.0, 0.0, 0.3}, 0.05, 0.05, top)));
     ASSERT_TRUE(blob);
     views.push_back({z, std::sqrt(blob->area_px)});
   }

@@ -14,7 +14,7 @@ namespace {
 
 struct CoarseRun {
   bool ok = false;
-  double error_mm = 0;                  ///< estimated vs true centre
+  double error_mm = 0;                   ///< estimated vs true centre
   std::vector<geometry::Pose4> targets;  ///< the loop's trajectory
 };
 
@@ -38,7 +38,8 @@ CoarseRun coarse_run(const std::vector<std::pair<std::string, double>>& override
   perception::CoarseReachPlanner planner(f, g, params);
   CoarseRun run;
   for (int i = 0; i < params.max_f_steps + params.max_g_steps + 4; ++i) {
-    const perception::CoarseStep step = planner.step(robot.camera_image(), robot.camera_calibration(), robot.end_effector_pose());
+    const perception::CoarseStep step =
+        planner.step(robot.camera_image(), robot.camera_calibration(), robot.end_effector_pose());
     if (step.phase == perception::CoarsePhase::kFailed) return run;
     run.targets.push_back(step.target);
     if (step.phase == perception::CoarsePhase::kDone) break;
@@ -89,8 +90,8 @@ TEST(RealismCoarse, CameraLatencyChangesTheCoarseReachTrajectory) {
 
 TEST(RealismCoarse, IntrinsicsErrorsMoveTheEstimate) {
   const double ideal = coarse_run({}, 2).error_mm;
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-           {"principal_px", 6}, {"focal_pct", 3}, {"arm_bias_mm", 2}}) {
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, double>>{{"principal_px", 6}, {"focal_pct", 3}, {"arm_bias_mm", 2}}) {
     const CoarseRun r = coarse_run({{name, value}}, 2);
     ASSERT_TRUE(r.ok) << name;
     EXPECT_NE(r.error_mm, ideal) << name;

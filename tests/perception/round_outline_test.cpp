@@ -34,21 +34,22 @@ TEST(RoundOutline, SphereRadiusFromOneViewInvertsTheTangentCone) {
 
 TEST(RoundOutline, TwoViewsOfASphereAgree) {
   const double r = 0.038;
-  const auto fit = sphere_on_table_radius_m({{0.16, sphere_diameter_px(r, 0.16)}, {0.21, sphere_diameter_px(r, 0.21)}},
-                                            kFocal_px);
+  const auto fit =
+      sphere_on_table_radius_m({{0.16, sphere_diameter_px(r, 0.16)}, {0.21, sphere_diameter_px(r, 0.21)}}, kFocal_px);
   ASSERT_TRUE(fit);
   EXPECT_NEAR(*fit, r, 1e-9);
   // 0.3 % of size noise in one view still agrees.
-  EXPECT_TRUE(sphere_on_table_radius_m({{0.16, 1.003 * sphere_diameter_px(r, 0.16)}, {0.21, sphere_diameter_px(r, 0.21)}},
-                                       kFocal_px));
+  EXPECT_TRUE(
+      sphere_on_table_radius_m({{0.16, 1.003 * sphere_diameter_px(r, 0.16)}, {0.21, sphere_diameter_px(r, 0.21)}},
+                               kFocal_px));
 }
 
 TEST(RoundOutline, ACylindersTopIsNotASphere) {
   // The catalogue's can (radius 33 mm, height 58 mm) and glass jar (35 mm, 60 mm).
   for (auto [r, h] : {std::pair{0.033, 0.058}, std::pair{0.035, 0.060}}) {
     const double z1 = h + 0.09, z2 = z1 + 0.05;
-    EXPECT_FALSE(sphere_on_table_radius_m({{z1, disc_diameter_px(r, h, z1)}, {z2, disc_diameter_px(r, h, z2)}},
-                                          kFocal_px))
+    EXPECT_FALSE(
+        sphere_on_table_radius_m({{z1, disc_diameter_px(r, h, z1)}, {z2, disc_diameter_px(r, h, z2)}}, kFocal_px))
         << r;
   }
 }

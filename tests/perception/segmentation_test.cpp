@@ -30,8 +30,8 @@ TEST(Segmentation, LightObjectOnDarkTableToo) {
 
 TEST(Segmentation, PrefersTheLargeBlobNearestTheCentre) {
   cv::Mat image(128, 128, CV_8UC1, cv::Scalar(200));
-  cv::rectangle(image, {2, 2}, {40, 40}, cv::Scalar(40), cv::FILLED);    // larger, off-centre
-  cv::rectangle(image, {55, 55}, {80, 80}, cv::Scalar(40), cv::FILLED);  // central
+  cv::rectangle(image, {2, 2}, {40, 40}, cv::Scalar(40), cv::FILLED);      // larger, off-centre
+  cv::rectangle(image, {55, 55}, {80, 80}, cv::Scalar(40), cv::FILLED);    // central
   cv::rectangle(image, {63, 100}, {65, 102}, cv::Scalar(40), cv::FILLED);  // speck
   const auto blob = select_blob(segment_objects(image));
   ASSERT_TRUE(blob);

@@ -17,12 +17,11 @@ robot::CameraCalibration test_camera() {
   return c;
 }
 
-cv::Mat render_box_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee,
-                       const geometry::Pose2& object, double length_m, double width_m,
-                       double top_height_m, int table_grey, int object_grey) {
+cv::Mat render_box_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee, const geometry::Pose2& object,
+                       double length_m, double width_m, double top_height_m, int table_grey, int object_grey) {
   const double hx = length_m / 2, hy = width_m / 2;
-  return render_polygon_top(camera, ee, object, {{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}},
-                            top_height_m, table_grey, object_grey);
+  return render_polygon_top(camera, ee, object, {{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}}, top_height_m, table_grey,
+                            object_grey);
 }
 
 cv::Mat render_polygon_top(const robot::CameraCalibration& camera, const geometry::Pose4& ee,
@@ -36,8 +35,7 @@ cv::Mat render_polygon_top(const robot::CameraCalibration& camera, const geometr
   std::vector<cv::Point> corners;
   for (const Eigen::Vector2d& v : vertices_O_m) {
     const Eigen::Vector2d p = geometry::transform(object, v);
-    const auto uv = geometry::project(camera.intrinsics,
-                                      X_CameraTable * Eigen::Vector3d{p.x(), p.y(), top_height_m});
+    const auto uv = geometry::project(camera.intrinsics, X_CameraTable * Eigen::Vector3d{p.x(), p.y(), top_height_m});
     // Pixel (i, j) covers [i - 0.5, i + 0.5); sub-pixel (k) of the big image has its centre at
     // (k + 0.5) / kSuper - 0.5 in small-image pixels.
     const double bu = (uv->x() + 0.5) * kSuper - 0.5, bv = (uv->y() + 0.5) * kSuper - 0.5;
@@ -45,13 +43,11 @@ cv::Mat render_polygon_top(const robot::CameraCalibration& camera, const geometr
   }
   cv::fillConvexPoly(big, corners, cv::Scalar(object_grey, object_grey, object_grey), cv::LINE_8, 4);
   cv::Mat image;
-  cv::resize(big, image, cv::Size(camera.intrinsics.width_px, camera.intrinsics.height_px), 0, 0,
-             cv::INTER_AREA);
+  cv::resize(big, image, cv::Size(camera.intrinsics.width_px, camera.intrinsics.height_px), 0, 0, cv::INTER_AREA);
   return image;
 }
 
-cv::Mat render_flat_contact(const robot::TactileCalibration& calib, int n, double depth_m,
-                            double angle_rad) {
+cv::Mat render_flat_contact(const robot::TactileCalibration& calib, int n, double depth_m, double angle_rad) {
   const double R = calib.dome_radius_m;
   const double plane_offset = R - depth_m * std::cos(angle_rad);
   cv::Mat image(n, n, CV_8UC1, cv::Scalar(0));
@@ -63,8 +59,7 @@ cv::Mat render_flat_contact(const robot::TactileCalibration& calib, int n, doubl
       const double x_sphere = std::sqrt(R * R - rho2);
       const double x_surface = (plane_offset - yz.x * std::sin(angle_rad)) / std::cos(angle_rad);
       const double delta = std::max(0.0, x_sphere - x_surface);
-      image.at<uchar>(r, c) = static_cast<uchar>(
-          std::lround(255 * std::min(delta / calib.depth_full_scale_m, 1.0)));
+      image.at<uchar>(r, c) = static_cast<uchar>(std::lround(255 * std::min(delta / calib.depth_full_scale_m, 1.0)));
     }
   }
   return image;

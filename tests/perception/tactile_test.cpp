@@ -17,7 +17,7 @@ using c2f::geometry::mm_to_m;
 
 namespace {
 c2f::robot::TactileCalibration calibration() { return {}; }  // R 20 mm, full scale 5 mm
-}
+}  // namespace
 
 TEST(Tactile, PixelGridConvention) {
   const cv::Point2d first = tactile_pixel_yz(0, 0, 64, 0.02);
@@ -54,8 +54,7 @@ TEST(Tactile, GeometricEstimatorOnFlatFaces) {
   GeometricTactileEstimator geometric;
   for (double depth_mm : {0.5, 1.5, 3.0, 4.5}) {
     for (double angle_deg : {-40.0, -15.0, 0.0, 7.0, 25.0, 44.0}) {
-      const cv::Mat image =
-          synth::render_flat_contact(calibration(), 64, mm_to_m(depth_mm), deg_to_rad(angle_deg));
+      const cv::Mat image = synth::render_flat_contact(calibration(), 64, mm_to_m(depth_mm), deg_to_rad(angle_deg));
       const ContactPose pose = geometric.estimate(image, calibration());
       ASSERT_TRUE(pose.in_contact);
       EXPECT_NEAR(c2f::geometry::m_to_mm(pose.depth_m), depth_mm, 0.05) << angle_deg;
@@ -68,10 +67,8 @@ TEST(Tactile, GeometricEstimatorOnFlatFaces) {
 TEST(Tactile, RejectsBadImages) {
   GeometricTactileEstimator geometric;
   EXPECT_THROW(geometric.estimate(cv::Mat(), calibration()), std::invalid_argument);
-  EXPECT_THROW(geometric.estimate(cv::Mat(64, 32, CV_8UC1, cv::Scalar(0)), calibration()),
-               std::invalid_argument);
-  EXPECT_THROW(geometric.estimate(cv::Mat(64, 64, CV_8UC3, cv::Scalar(0)), calibration()),
-               std::invalid_argument);
+  EXPECT_THROW(geometric.estimate(cv::Mat(64, 32, CV_8UC1, cv::Scalar(0)), calibration()), std::invalid_argument);
+  EXPECT_THROW(geometric.estimate(cv::Mat(64, 64, CV_8UC3, cv::Scalar(0)), calibration()), std::invalid_argument);
 }
 
 TEST(Tactile, FactoryPicksByName) {
@@ -92,8 +89,7 @@ TEST(Tactile, MissingOrCorruptModelNamesTheFile) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
   }
-  const std::string corrupt =
-      (std::filesystem::temp_directory_path() / "c2f_corrupt_tactile.yml").string();
+  const std::string corrupt = (std::filesystem::temp_directory_path() / "c2f_corrupt_tactile.yml").string();
   for (const char* text : {"%YAML:1.0\nkind: tactile_posenet\nmlp: [1, 2\n", "garbage{{{",
                            "%YAML:1.0\nkind: coarse_f\n", "%YAML:1.0\nkind: tactile_posenet\n"}) {
     std::ofstream(corrupt) << text;
@@ -126,8 +122,8 @@ TEST(Tactile, LearnedEstimatorFitsFlatContacts) {
   LearnedTactileEstimator learned(MlpRegressor::train(x, y, {.hidden_layers = {16}, .max_iterations = 150}));
   double depth_err = 0, angle_err = 0;
   for (int i = 0; i < 50; ++i) {
-    const cv::Mat img = synth::render_flat_contact(calibration(), 64, mm_to_m(yt.at<float>(i, 0)),
-                                                     deg_to_rad(yt.at<float>(i, 1)));
+    const cv::Mat img =
+        synth::render_flat_contact(calibration(), 64, mm_to_m(yt.at<float>(i, 0)), deg_to_rad(yt.at<float>(i, 1)));
     const ContactPose p = learned.estimate(img, calibration());
     depth_err += std::abs(c2f::geometry::m_to_mm(p.depth_m) - yt.at<float>(i, 0)) / 50;
     angle_err += std::abs(c2f::geometry::rad_to_deg(p.angle_rad) - yt.at<float>(i, 1)) / 50;

@@ -114,7 +114,8 @@ TEST(VideoSource, ReplaysAnImageSequenceAndEndsClearly) {
 
 TEST(EyeInHandCamera, UndistortsAndChecksTheFrameSize) {
   TempDir dir;
-  for (int i = 0; i < 2; ++i) cv::imwrite(dir.file(cv::format("cam_%03d.png", i)), cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(90)));
+  for (int i = 0; i < 2; ++i)
+    cv::imwrite(dir.file(cv::format("cam_%03d.png", i)), cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(90)));
   save_camera_file(dir.file("calib.yml"), example_file(), "T_flange_camera");
   EyeInHandCamera camera(dir.file("cam_%03d.png"), dir.file("calib.yml"));
   const cv::Mat image = camera.image();

@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <strings.h>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <strings.h>
 
 #include "robot/mg400/feedback_packet.hpp"
 #include "robot/mg400/protocol.hpp"
@@ -50,7 +50,9 @@ std::string reply(int error_id, const std::string& values, const std::string& co
 }  // namespace
 
 FakeMg400::FakeMg400(FakeMg400Options options)
-    : options_(options), pose_(options.start_pose), mode_(options.initial_mode),
+    : options_(options),
+      pose_(options.start_pose),
+      mode_(options.initial_mode),
       speed_factor_(options.initial_speed_factor) {
   if (!options_.initial_alarm_ids.empty()) {
     mode_ = static_cast<long long>(RobotModeValue::kError);
@@ -263,7 +265,8 @@ std::string FakeMg400::handle(Port port, const std::string& command) {
   if (same_name(name, "DisableRobot")) {
     enabled_ = false;
     queue_.clear();
-    if (mode_ != static_cast<long long>(RobotModeValue::kError)) mode_ = static_cast<long long>(RobotModeValue::kDisabled);
+    if (mode_ != static_cast<long long>(RobotModeValue::kError))
+      mode_ = static_cast<long long>(RobotModeValue::kDisabled);
     return reply(0, "", command);
   }
   if (same_name(name, "ClearError")) {
@@ -308,7 +311,8 @@ std::string FakeMg400::handle(Port port, const std::string& command) {
   }
   if (same_name(name, "ResetRobot")) {
     queue_.clear();
-    if (mode_ == static_cast<long long>(RobotModeValue::kRunning)) mode_ = static_cast<long long>(RobotModeValue::kEnabled);
+    if (mode_ == static_cast<long long>(RobotModeValue::kRunning))
+      mode_ = static_cast<long long>(RobotModeValue::kEnabled);
     return reply(0, "", command);
   }
   if (same_name(name, "SpeedFactor")) {
@@ -322,8 +326,9 @@ std::string FakeMg400::handle(Port port, const std::string& command) {
   if (same_name(name, "RobotMode")) return reply(0, std::to_string(mode_), command);
   if (same_name(name, "GetPose")) {
     const double dx = user_ != 0 ? options_.user_frame_offset_mm : 0.0;
-    return reply(0, fmt::format("{},{},{},{}", wire_number(pose_[0] - dx), wire_number(pose_[1]), wire_number(pose_[2]),
-                                wire_number(pose_[3])),
+    return reply(0,
+                 fmt::format("{},{},{},{}", wire_number(pose_[0] - dx), wire_number(pose_[1]), wire_number(pose_[2]),
+                             wire_number(pose_[3])),
                  command);
   }
   return reply(-10000, "", command);

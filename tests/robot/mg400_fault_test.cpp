@@ -69,8 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         FaultCase{"drop_feedback", false, [](FakeMg400& f) { f.drop_connection(Port::kFeedback); },
                   "closed by the controller"},
-        FaultCase{"drop_motion", false, [](FakeMg400& f) { f.drop_connection(Port::kMotion); },
-                  "motion connection"},
+        FaultCase{"drop_motion", false, [](FakeMg400& f) { f.drop_connection(Port::kMotion); }, "motion connection"},
         FaultCase{"drop_dashboard", false, [](FakeMg400& f) { f.drop_connection(Port::kDashboard); },
                   "dashboard connection"},
         FaultCase{"alarm", false, [](FakeMg400& f) { f.raise_alarm(); }, "robot in alarm: ROBOT_MODE_ERROR (9)"},

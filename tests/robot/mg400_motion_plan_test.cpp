@@ -27,7 +27,7 @@ TEST(Mg400Speed, UnrepresentableSpeedsAreRefusedSayingSo) {
             "speed = 4.0 mm/s cannot be represented: the controller's linear speed comes in 1 % steps of 10.0 mm/s "
             "(SpeedL=1..100 of --full-speed-mm-s 1000), and the nearest, 10.0 mm/s, is more than 20 % off");
   EXPECT_NE(plan_linear_speed(0.014, 1.0, 100).refusal, "");  // 1 % = 10 mm/s is 29 % off
-  EXPECT_EQ(plan_linear_speed(0.025, 1.0, 100).refusal, "");   // 3 % = 30 mm/s is 20 % off
+  EXPECT_EQ(plan_linear_speed(0.025, 1.0, 100).refusal, "");  // 3 % = 30 mm/s is 20 % off
   EXPECT_NE(plan_linear_speed(1.2, 1.0, 100).refusal.find("above the controller's full scale"), std::string::npos);
   EXPECT_EQ(plan_linear_speed(0.005, 0.25, 100).refusal, "");  // 2 % of a 250 mm/s scale
 }
@@ -47,7 +47,7 @@ TEST(Mg400Speed, SpeedFactorFromScalingAndFeedbackPeriods) {
 
 TEST(Mg400Wrist, ShortWayInsideTheRangeOtherwiseTheLongWayNeverOutside) {
   EXPECT_DOUBLE_EQ(*choose_wire_r(0, 10, -180, 180), 10);
-  EXPECT_DOUBLE_EQ(*choose_wire_r(170, -170, -90, 270), 190);   // 20 deg the short way
+  EXPECT_DOUBLE_EQ(*choose_wire_r(170, -170, -90, 270), 190);    // 20 deg the short way
   EXPECT_DOUBLE_EQ(*choose_wire_r(170, -170, -180, 180), -170);  // the short way leaves the range
   EXPECT_DOUBLE_EQ(*choose_wire_r(200, 170, -340, 340), 170);
   EXPECT_DOUBLE_EQ(*choose_wire_r(-100, 250, -300, 300), -110);

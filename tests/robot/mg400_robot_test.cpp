@@ -12,7 +12,8 @@ namespace {
 using namespace std::chrono_literals;
 
 std::ptrdiff_t index_of(const std::vector<LoggedCommand>& log, const std::string& name) {
-  const auto it = std::find_if(log.begin(), log.end(), [&](const LoggedCommand& c) { return command_name(c.text) == name; });
+  const auto it =
+      std::find_if(log.begin(), log.end(), [&](const LoggedCommand& c) { return command_name(c.text) == name; });
   return it == log.end() ? -1 : it - log.begin();
 }
 

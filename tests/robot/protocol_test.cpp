@@ -121,7 +121,8 @@ TEST(Mg400Feedback, ShortPacketWrongSizeAndWrongTestValueAreClearErrors) {
   EXPECT_NE(message(bad_size).find("MessageSize"), std::string::npos);
   std::vector<std::uint8_t> bad_test = bytes;
   bad_test[50] ^= 0xFF;
-  EXPECT_NE(message(bad_test).find("TestValue (byte 48) is 0x012345678954CDEF"), std::string::npos) << message(bad_test);
+  EXPECT_NE(message(bad_test).find("TestValue (byte 48) is 0x012345678954CDEF"), std::string::npos)
+      << message(bad_test);
 }
 
 }  // namespace

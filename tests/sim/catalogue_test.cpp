@@ -27,10 +27,11 @@ TEST(Catalogue, LoadsThePapersObjects) {
 }
 
 TEST(Catalogue, PolygonPrismIsRecentredAndCounterClockwise) {
-  const std::string path = write_temp("poly.xml",
-                                      "<Objects>\n"
-                                      "  <Object name=\"t\" shape=\"polygon_prism\" vertices_mm=\"0,0;0,60;60,0\" height_mm=\"40\" mass_kg=\"0.2\"/>\n"
-                                      "</Objects>\n");
+  const std::string path = write_temp(
+      "poly.xml",
+      "<Objects>\n"
+      "  <Object name=\"t\" shape=\"polygon_prism\" vertices_mm=\"0,0;0,60;60,0\" height_mm=\"40\" mass_kg=\"0.2\"/>\n"
+      "</Objects>\n");
   const Catalogue c = load_catalogue(path);
   const auto& fp = c.objects[0].footprint_m;
   ASSERT_EQ(fp.size(), 3u);
@@ -53,22 +54,33 @@ void expect_error(const std::string& text, const std::string& needle1, const std
 }
 
 TEST(Catalogue, ErrorsNameFileLineAndField) {
-  expect_error("<Objects>\n\n  <Object name=\"a\" shape=\"box\" size_x_mm=\"abc\" size_y_mm=\"5\" height_mm=\"5\" mass_kg=\"1\"/>\n</Objects>",
-               "3", "size_x_mm");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"blob\" mass_kg=\"1\"/>\n</Objects>", "2", "unknown shape 'blob'");
+  expect_error(
+      "<Objects>\n\n  <Object name=\"a\" shape=\"box\" size_x_mm=\"abc\" size_y_mm=\"5\" height_mm=\"5\" "
+      "mass_kg=\"1\"/>\n</Objects>",
+      "3", "size_x_mm");
+  expect_error("<Objects>\n  <Object name=\"a\" shape=\"blob\" mass_kg=\"1\"/>\n</Objects>", "2",
+               "unknown shape 'blob'");
   expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\"/>\n</Objects>", "2", "mass_kg");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" colour=\"red\"/>\n</Objects>", "2",
-               "colour");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" raduis_mm=\"3\"/>\n</Objects>", "2",
-               "raduis_mm");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"polygon_prism\" vertices_mm=\"0,0;10,0;10,10;5,2\" height_mm=\"5\" mass_kg=\"1\"/>\n</Objects>",
-               "2", "not strictly convex");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\"/>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\"/>\n</Objects>",
-               "3", "duplicate object 'a'");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\">\n</Objects>", "", "malformed XML");
+  expect_error(
+      "<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" colour=\"red\"/>\n</Objects>",
+      "2", "colour");
+  expect_error(
+      "<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" raduis_mm=\"3\"/>\n</Objects>",
+      "2", "raduis_mm");
+  expect_error(
+      "<Objects>\n  <Object name=\"a\" shape=\"polygon_prism\" vertices_mm=\"0,0;10,0;10,10;5,2\" height_mm=\"5\" "
+      "mass_kg=\"1\"/>\n</Objects>",
+      "2", "not strictly convex");
+  expect_error(
+      "<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\"/>\n  <Object name=\"a\" "
+      "shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\"/>\n</Objects>",
+      "3", "duplicate object 'a'");
+  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\">\n</Objects>", "",
+               "malformed XML");
   expect_error("<Things/>", "1", "<Objects>");
-  expect_error("<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" material=\"wood\"/>\n</Objects>",
-               "2", "'material': expected 'opaque' or 'glass', got 'wood'");
+  expect_error(
+      "<Objects>\n  <Object name=\"a\" shape=\"sphere\" radius_mm=\"20\" mass_kg=\"1\" material=\"wood\"/>\n</Objects>",
+      "2", "'material': expected 'opaque' or 'glass', got 'wood'");
 }
 
 TEST(Catalogue, TheGlassJarIsGlass) {

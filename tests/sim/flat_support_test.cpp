@@ -38,7 +38,8 @@ TEST(FlatSupport, OtherFootprintsKeepEveryVertex) {
   EXPECT_TRUE(flat_support_vertices(stretched).empty());
   // On a circle, but the even vertices bunched to one side: their mean is off the centre.
   std::vector<Eigen::Vector2d> bunched;
-  for (double deg : {0.0, 60.0, 80.0, 180.0, 200.0, 300.0}) bunched.emplace_back(0.03 * std::cos(deg * M_PI / 180), 0.03 * std::sin(deg * M_PI / 180));
+  for (double deg : {0.0, 60.0, 80.0, 180.0, 200.0, 300.0})
+    bunched.emplace_back(0.03 * std::cos(deg * M_PI / 180), 0.03 * std::sin(deg * M_PI / 180));
   EXPECT_TRUE(flat_support_vertices(bunched).empty());
 }
 

@@ -15,7 +15,7 @@ using test::source_path;
 Scene single(const std::string& type = "cuboid") {
   Scene s = load_scene(source_path("sim/scenes/push_single.xml"));
   set_object_type(s, 0, type);
-  s.randomisation = {};  // exact mass and friction from the catalogue
+  s.randomisation = {};                            // exact mass and friction from the catalogue
   set_realism_profile(s, RealismProfile::kIdeal);  // the physics itself, without the error model
   return s;
 }
@@ -27,7 +27,8 @@ double push_yaw(double offset_m, const std::string& type = "cuboid") {
   // The face toward -x: a box's half size, a regular prism's apothem (flat face toward +x and -x
   // for an even number of sides).
   const ObjectSpec& spec = robot.world().object_spec(0);
-  const double half = spec.shape == ShapeKind::kBox ? spec.size_x_m / 2 : spec.radius_m * std::cos(geometry::kPi / spec.sides);
+  const double half =
+      spec.shape == ShapeKind::kBox ? spec.size_x_m / 2 : spec.radius_m * std::cos(geometry::kPi / spec.sides);
   const double R = robot.scene().tactile.dome_radius_m;
   const double contact_x = 0.270 - half - R;
   StraightPush push{contact_x - 0.005, offset_m, 0.0, 0.105, 0.05, 0.3};
@@ -45,15 +46,14 @@ TEST(Physics, OffCentrePushTurnsTheBox) {
   EXPECT_GT(yaw_right, 0);
 }
 
-TEST(Physics, CentredPushDoesNotTurnTheBox) {
-  EXPECT_LT(std::abs(push_yaw(0.0)), geometry::deg_to_rad(0.5));
-}
+TEST(Physics, CentredPushDoesNotTurnTheBox) { EXPECT_LT(std::abs(push_yaw(0.0)), geometry::deg_to_rad(0.5)); }
 
 TEST(Physics, PrismsOnTheirSupportVerticesTurnLikeTheBox) {
   // The hexagon and octagon rest on alternate bottom vertices (flat_support.hpp): pushed off
   // centre they turn the way the box does, pushed through the centre they do not.
   for (const char* type : {"hexagon", "octagon"}) {
-    const double yaw_left = push_yaw(0.010, type), yaw_right = push_yaw(-0.010, type), yaw_centred = push_yaw(0.0, type);
+    const double yaw_left = push_yaw(0.010, type), yaw_right = push_yaw(-0.010, type),
+                 yaw_centred = push_yaw(0.0, type);
     EXPECT_LT(yaw_left, -geometry::deg_to_rad(5)) << type;
     EXPECT_GT(yaw_right, geometry::deg_to_rad(5)) << type;
     EXPECT_LT(std::abs(yaw_centred), geometry::deg_to_rad(0.5)) << type;
@@ -75,7 +75,8 @@ TEST(Physics, ObjectAtRestStaysPut) {
 TEST(Physics, FlatRestingPrismsUseTheirSupportVertices) {
   // Table contact joints of an object resting flat (awake, before it falls asleep): the
   // hexagon's and octagon's alternate bottom vertices, every corner of the others.
-  for (const auto& [type, contacts] : std::vector<std::pair<const char*, int>>{{"hexagon", 3}, {"octagon", 4}, {"cuboid", 4}, {"wedge", 4}}) {
+  for (const auto& [type, contacts] :
+       std::vector<std::pair<const char*, int>>{{"hexagon", 3}, {"octagon", 4}, {"cuboid", 4}, {"wedge", 4}}) {
     SimRobot robot(single(type), 1);
     robot.advance(0.05);
     EXPECT_EQ(robot.world().contact_stats().object_contacts, contacts) << type;

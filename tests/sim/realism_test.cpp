@@ -117,8 +117,9 @@ TEST(Realism, ParsesTheElementAndOverridesTheProfile) {
 
 TEST(Realism, SceneWithoutTheElementIsIdealAndShippedScenesAreRealistic) {
   const std::string catalogue = source_path("sim/objects.xml");
-  const std::string path = write_temp("realism_none.xml", R"(<Scene><Catalogue path=")" + catalogue +
-                                                              R"("/><Object type="cuboid" x_mm="300" y_mm="0"/></Scene>)");
+  const std::string path =
+      write_temp("realism_none.xml", R"(<Scene><Catalogue path=")" + catalogue +
+                                         R"("/><Object type="cuboid" x_mm="300" y_mm="0"/></Scene>)");
   EXPECT_TRUE(load_scene(path).realism.ideal());
   EXPECT_EQ(realism_label(load_scene(path).realism), "ideal");
   for (const char* shipped : {"sim/scenes/push_single.xml", "sim/scenes/box_packing.xml"}) {
@@ -131,15 +132,17 @@ TEST(Realism, BadAttributesNameTheFileLineAndAttribute) {
   const std::string catalogue = source_path("sim/objects.xml");
   auto scene_text = [&](const std::string& realism) {
     return R"(<Scene><Catalogue path=")" + catalogue + R"("/><Object type="cuboid" x_mm="300" y_mm="0"/>
-)" + realism + "\n</Scene>";
+)" + realism +
+           "\n</Scene>";
   };
   struct Case {
     std::string element, expected;
   };
-  for (const Case& c : {Case{R"(<Realism profile="perfect"/>)", ":2: <Realism> 'profile': expected 'ideal' or 'realistic'"},
-                        Case{R"(<Realism hand_eye_mm="-1"/>)", ":2: <Realism> 'hand_eye_mm': must be >= 0"},
-                        Case{R"(<Realism hand_eye_mm="abc"/>)", ":2: <Realism> 'hand_eye_mm'"},
-                        Case{R"(<Realism hand_eye_cm="1"/>)", "hand_eye_cm"}}) {
+  for (const Case& c :
+       {Case{R"(<Realism profile="perfect"/>)", ":2: <Realism> 'profile': expected 'ideal' or 'realistic'"},
+        Case{R"(<Realism hand_eye_mm="-1"/>)", ":2: <Realism> 'hand_eye_mm': must be >= 0"},
+        Case{R"(<Realism hand_eye_mm="abc"/>)", ":2: <Realism> 'hand_eye_mm'"},
+        Case{R"(<Realism hand_eye_cm="1"/>)", "hand_eye_cm"}}) {
     const std::string path = write_temp("realism_bad.xml", scene_text(c.element));
     try {
       load_scene(path);
@@ -195,8 +198,8 @@ TEST(Realism, CameraRealismDrawsShadowsTextureGlassAndTheEndEffector) {
   const cv::Mat plain = image({});
   EXPECT_EQ(checksum(plain), checksum(image({{"shadow_pct", 0}, {"end_effector", 0}})));
   const cv::Mat cuboid = image({}, "cuboid");
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-           {"table_texture_pct", 10}, {"end_effector", 1}}) {
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, double>>{{"table_texture_pct", 10}, {"end_effector", 1}}) {
     EXPECT_NE(checksum(image({{name, value}}, "cuboid")), checksum(cuboid)) << name;
   }
   EXPECT_NE(checksum(image({{"glass_transparency_pct", 70}})), checksum(plain));
@@ -215,8 +218,8 @@ TEST(Realism, CameraRealismDrawsShadowsTextureGlassAndTheEndEffector) {
 
 TEST(Realism, IntrinsicsAndDistortionAreRenderedIntoTheImage) {
   const cv::Mat base_image = SimRobot(scene_with(RealismProfile::kIdeal, {{"hand_eye_mm", 0}}), 3).camera_image();
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-           {"focal_pct", 5}, {"principal_px", 3}, {"distortion_k1", -0.2}}) {
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, double>>{{"focal_pct", 5}, {"principal_px", 3}, {"distortion_k1", -0.2}}) {
     SimRobot robot(scene_with(RealismProfile::kIdeal, {{name, value}}), 3);
     const cv::Mat image = robot.camera_image();
     cv::Mat diff;
@@ -323,9 +326,11 @@ TEST(Realism, TactileImageErrorsAreMadeInTheImage) {
   const auto [free_noisy, contact_noisy] = pressed({{"tactile_noise_mm", 0.05}});
   EXPECT_GT(cv::countNonZero(free_noisy), 100);
   // Blur spreads the contact; gain scales it; each changes the image.
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-           {"tactile_blur_px", 1.5}, {"tactile_gain_pct", 10}, {"tactile_shear_mm_per_n", 2},
-           {"tactile_latency_ms", 100}, {"sensor_mount_mm", 1}}) {
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{{"tactile_blur_px", 1.5},
+                                                                               {"tactile_gain_pct", 10},
+                                                                               {"tactile_shear_mm_per_n", 2},
+                                                                               {"tactile_latency_ms", 100},
+                                                                               {"sensor_mount_mm", 1}}) {
     EXPECT_NE(checksum(pressed({{name, value}}).second), checksum(contact0)) << name;
   }
   // Hysteresis: an image after unloading still shows a share of the last contact.

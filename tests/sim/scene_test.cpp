@@ -65,7 +65,8 @@ TEST(Scene, SamplingIsSeededAndStaysInRanges) {
 
 void expect_scene_error(const std::string& body, const std::string& line, const std::string& needle) {
   const std::string catalogue = source_path("sim/objects.xml");
-  const std::string path = write_temp("bad_scene.xml", "<Scene>\n  <Catalogue path=\"" + catalogue + "\"/>\n" + body + "</Scene>\n");
+  const std::string path =
+      write_temp("bad_scene.xml", "<Scene>\n  <Catalogue path=\"" + catalogue + "\"/>\n" + body + "</Scene>\n");
   try {
     load_scene(path);
     FAIL() << "no error for " << body;
@@ -79,10 +80,13 @@ void expect_scene_error(const std::string& body, const std::string& line, const 
 TEST(Scene, ErrorsNameFileLineAndField) {
   expect_scene_error("  <Object type=\"teapot\" x_mm=\"1\" y_mm=\"2\"/>\n", "3", "unknown object 'teapot'");
   expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300..200\" y_mm=\"2\"/>\n", "3", "x_mm");
-  expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Camera fov_deg=\"abc\"/>\n", "4", "fov_deg");
-  expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Target name=\"t\" pose=\"1;2\"/>\n", "4", "pose");
-  expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Blackboard>\n    <Entry key=\"k\"/>\n  </Blackboard>\n", "5",
-                     "value");
+  expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Camera fov_deg=\"abc\"/>\n", "4",
+                     "fov_deg");
+  expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Target name=\"t\" pose=\"1;2\"/>\n", "4",
+                     "pose");
+  expect_scene_error(
+      "  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Blackboard>\n    <Entry key=\"k\"/>\n  </Blackboard>\n",
+      "5", "value");
   expect_scene_error("  <Object type=\"cuboid\" x_mm=\"300\" y_mm=\"0\"/>\n  <Lamp/>\n", "4", "unknown element");
   expect_scene_error("  <Box pose=\"1;2;3\" inner_x_mm=\"10\" inner_y_mm=\"10\" opening=\"up\"/>\n", "3", "opening");
   expect_scene_error("", "1", "no <Object>");
@@ -115,7 +119,8 @@ TEST(Scene, MissingDirectoryAndMalformedFilesAreNamedAsSuch) {
 }
 
 TEST(Scene, MissingCatalogueNamesTheSceneLine) {
-  const std::string path = write_temp("nocat.xml", "<Scene>\n  <Catalogue path=\"/nonexistent/objects.xml\"/>\n</Scene>\n");
+  const std::string path =
+      write_temp("nocat.xml", "<Scene>\n  <Catalogue path=\"/nonexistent/objects.xml\"/>\n</Scene>\n");
   try {
     load_scene(path);
     FAIL();

@@ -72,7 +72,8 @@ TEST(TactileDepthMap, CastingOnlyWhereASolidMayReachGivesEveryRaysMap) {
       const cv::Mat fast = tactile_depth_map(cell, X_TS, opt), slow = reference_depth(cell, X_TS, opt);
       for (int r = 0; r < fast.rows; ++r)
         for (int col = 0; col < fast.cols; ++col)
-          ASSERT_NEAR(fast.at<double>(r, col), slow.at<double>(r, col), 1e-12) << spec.name << i << " " << r << "," << col;
+          ASSERT_NEAR(fast.at<double>(r, col), slow.at<double>(r, col), 1e-12)
+              << spec.name << i << " " << r << "," << col;
       contacts += cv::countNonZero(fast > 0) > 0;
     }
   }
@@ -109,8 +110,9 @@ TEST(TactileMembrane, MakesTheImageOfTheReferenceMembraneModel) {
   for (int k = 0; k < 3; ++k) {
     const cv::Mat d = k == 1 ? cv::Mat(depth.size(), CV_64FC1, cv::Scalar(0)) : depth;  // a lift: hysteresis
     const cv::Mat fast = membrane.image(d);
-    const cv::Mat slow = tactile_image_from_depth(
-        apply_membrane_errors(d, errors, Eigen::Vector2d::Zero(), opt.dome_radius_m, previous, rng), opt, rng);
+    const cv::Mat slow = tactile_image_from_depth(apply_membrane_errors(d, errors, Eigen::Vector2d::Zero(),
+                                                                        opt.dome_radius_m, previous, rng),
+                                                  opt, rng);
     cv::Mat diff;
     cv::absdiff(fast, slow, diff);
     double worst = 0;

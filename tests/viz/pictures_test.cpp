@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "example_db.hpp"
 #include "viz/plot_trial.hpp"
 #include "viz/timeline.hpp"
-#include "example_db.hpp"
 
 namespace c2f::viz {
 namespace {

@@ -14,17 +14,18 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
 #include "app/experiment/friction_sweep.hpp"
 #include "app/experiment/methods.hpp"
 #include "app/experiment/paper_reference.hpp"
 #include "app/experiment/parallel_runner.hpp"
 #include "app/experiment/port_overrides.hpp"
-#include "app/progress.hpp"
 #include "app/experiment/results_json.hpp"
 #include "app/experiment/shard.hpp"
 #include "app/experiment/slurm_sweep.hpp"
 #include "app/experiment/trial_plan.hpp"
 #include "app/experiment/trial_runner.hpp"
+#include "app/progress.hpp"
 #include "app/sim_backend.hpp"
 #include "db/database.hpp"
 #include "db/queries.hpp"
@@ -32,7 +33,6 @@
 #include "db/trial_logger.hpp"
 #include "nodes/register_skills.hpp"
 #include "sim/input_error.hpp"
-#include <unistd.h>
 
 namespace c2f::app::experiment {
 namespace {
@@ -76,7 +76,8 @@ std::vector<MethodSetup> make_setups(const ExperimentOptions& o, const sim::Scen
   nodes::register_skills(catalogue, nullptr);
 
   std::vector<MethodSetup> setups;
-  const std::vector<std::string> methods = o.protocol == Protocol::kCoarse ? std::vector<std::string>{"coarse"} : o.methods;
+  const std::vector<std::string> methods =
+      o.protocol == Protocol::kCoarse ? std::vector<std::string>{"coarse"} : o.methods;
   for (const std::string& method : methods) {
     MethodSetup m;
     m.method = method;
@@ -106,7 +107,8 @@ std::vector<MethodSetup> make_setups(const ExperimentOptions& o, const sim::Scen
 }
 
 sim::Scene trial_scene(const ExperimentOptions& o, const sim::Scene& base, const TrialSpec& spec) {
-  return o.protocol == Protocol::kCoarse ? coarse_trial_scene(base, spec, PlacementRegion{}) : fine_trial_scene(base, spec);
+  return o.protocol == Protocol::kCoarse ? coarse_trial_scene(base, spec, PlacementRegion{})
+                                         : fine_trial_scene(base, spec);
 }
 
 void log_outcome(db::TrialLogger& logger, TrialOutcome&& outcome) {
@@ -119,9 +121,9 @@ void log_outcome(db::TrialLogger& logger, TrialOutcome&& outcome) {
 }
 
 /// The logger of this invocation: a new run, or the last unfinished run of the same command.
-std::unique_ptr<db::TrialLogger> open_run(db::Database& database, const ExperimentOptions& o, const std::string& command,
-                                          const sim::Scene& scene, const std::vector<MethodSetup>& setups,
-                                          bool& resumed) {
+std::unique_ptr<db::TrialLogger> open_run(db::Database& database, const ExperimentOptions& o,
+                                          const std::string& command, const sim::Scene& scene,
+                                          const std::vector<MethodSetup>& setups, bool& resumed) {
   resumed = false;
   if (o.resume) {
     const std::vector<db::RunRow> runs = db::list_runs(database);
@@ -215,12 +217,14 @@ ExperimentOptions resolve_defaults(ExperimentOptions o) {
 
 std::vector<std::string> experiment_arguments(const ExperimentOptions& o) {
   const bool fine = o.protocol == Protocol::kFine;
-  std::vector<std::string> a{"experiment", fine ? "fine" : "coarse", "--objects", fmt::format("{}", fmt::join(o.objects, ",")),
-                             "--trials", std::to_string(o.trials)};
+  std::vector<std::string> a{"experiment", fine ? "fine" : "coarse",
+                             "--objects",  fmt::format("{}", fmt::join(o.objects, ",")),
+                             "--trials",   std::to_string(o.trials)};
   if (fine) a.insert(a.end(), {"--methods", fmt::format("{}", fmt::join(o.methods, ","))});
   a.insert(a.end(), {"--seed", std::to_string(o.seed), "--scene", o.scene_file});
   if (fine) {
-    if (std::find(o.methods.begin(), o.methods.end(), "multi") != o.methods.end()) a.insert(a.end(), {"--tree", o.tree_file});
+    if (std::find(o.methods.begin(), o.methods.end(), "multi") != o.methods.end())
+      a.insert(a.end(), {"--tree", o.tree_file});
     if (std::find(o.methods.begin(), o.methods.end(), "single") != o.methods.end()) {
       a.insert(a.end(), {"--single-tree", o.single_tree_file});
     }
@@ -276,7 +280,8 @@ sim::Scene load_experiment_scene(const ExperimentOptions& o) {
     throw ExperimentBadInput{e.what()};
   }
   if (o.protocol == Protocol::kFine && scene.initial_poses.empty()) {
-    throw ExperimentBadInput{fmt::format("{}: the fine protocol needs <InitialPose name=... pose=.../> entries", o.scene_file)};
+    throw ExperimentBadInput{
+        fmt::format("{}: the fine protocol needs <InitialPose name=... pose=.../> entries", o.scene_file)};
   }
   return scene;
 }
@@ -331,13 +336,13 @@ void print_results(const ExperimentOptions& o, db::Database& database, std::int6
   }
   if (o.paper) fmt::print("{}", paper_reference_note(o.objects));
   fmt::print("{}", failure_summary(database, run_id));
-    if (o.no_db) {
+  if (o.no_db) {
     fmt::print("{} trials in {:.1f} s wall (not logged: --no-db)\n", ran, wall_s);
   } else {
-    const std::string next = counts.complete ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table",
-                                                           label[0] == 'c' ? 2 : 3, run_id,
-                                                           o.one_sided ? " --one-sided" : "")
-                                             : "; unfinished: continue with --resume";
+    const std::string next = counts.complete
+                                 ? fmt::format("; `c2f db summary --table {} --run {}{}` prints this table",
+                                               label[0] == 'c' ? 2 : 3, run_id, o.one_sided ? " --one-sided" : "")
+                                 : "; unfinished: continue with --resume";
     fmt::print("run {} in {}: {} trials run now, {}/{} logged, {:.1f} s wall{}\n", run_id, o.db_file, ran,
                counts.logged, counts.planned, wall_s, next);
   }
@@ -416,7 +421,8 @@ int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* jso
     database.emplace(db::Database::open(o.no_db ? scratch.path.string() : o.db_file, db::OpenMode::kReadWrite));
     // A shard's database holds one run of the shard: --resume of a finished shard has nothing
     // left to do (a Slurm task run again after its shard finished), so it does not start another.
-    if (const std::optional<std::int64_t> finished = shard && o.resume ? finished_run(*database, command) : std::nullopt) {
+    if (const std::optional<std::int64_t> finished =
+            shard && o.resume ? finished_run(*database, command) : std::nullopt) {
       fmt::print(stderr, "--resume: shard {} is finished (run {} in {}); nothing to do\n", to_string(*shard), *finished,
                  o.db_file);
       if (o.json) {
@@ -437,7 +443,8 @@ int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* jso
   for (const TrialSpec& t : plan) {
     if (!done.contains(t.index)) todo.push_back(t);
   }
-  if (o.max_trials > 0 && static_cast<int>(todo.size()) > o.max_trials) todo.resize(static_cast<std::size_t>(o.max_trials));
+  if (o.max_trials > 0 && static_cast<int>(todo.size()) > o.max_trials)
+    todo.resize(static_cast<std::size_t>(o.max_trials));
 
   const char* label = o.protocol == Protocol::kCoarse ? "coarse" : "fine";
   if (!o.json) print_plan(o, scene, plan.size(), full_plan.size(), shard, resumed ? logger->run_id() : 0, done.size());

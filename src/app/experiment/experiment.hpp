@@ -15,8 +15,8 @@ enum class Protocol { kCoarse, kFine };
 
 struct ExperimentOptions {
   Protocol protocol = Protocol::kFine;
-  std::vector<std::string> objects;  ///< empty: the paper's simulated set
-  int trials = -1;                   ///< per object (and method); -1: 10 (coarse) or 30 (fine)
+  std::vector<std::string> objects;                     ///< empty: the paper's simulated set
+  int trials = -1;                                      ///< per object (and method); -1: 10 (coarse) or 30 (fine)
   std::vector<std::string> methods{"single", "multi"};  ///< fine only
   std::uint64_t seed = 1;
   int jobs = 1;
@@ -27,9 +27,9 @@ struct ExperimentOptions {
   /// --friction TABLE,SENSOR: the object-table and sensor friction of every trial
   /// (friction_sweep.hpp); nullopt: the scene's and the catalogue's.
   std::optional<std::pair<double, double>> friction;
-  bool friction_sweep = false;  ///< --friction-sweep: the four corners, one run each
-  std::string tactile;           ///< "", "geometric" or "learned": the pushing skills' estimator
-  std::string vision;            ///< "", "geometric" or "learned": CoarseReach's localisation
+  bool friction_sweep = false;    ///< --friction-sweep: the four corners, one run each
+  std::string tactile;            ///< "", "geometric" or "learned": the pushing skills' estimator
+  std::string vision;             ///< "", "geometric" or "learned": CoarseReach's localisation
   std::string push = "discrete";  ///< "discrete" or "continuous": the pushing skills' motion
   std::vector<std::pair<std::string, std::string>> sets;  ///< blackboard overrides (--set)
   std::string realism;  ///< "", "ideal" or "realistic" (--realism); "": the scene's <Realism>

@@ -37,8 +37,10 @@ int run_friction_sweep(const ExperimentOptions& options) {
     o.friction = corner;
     nlohmann::ordered_json result;
     run_experiment(o, &result);
-    nlohmann::ordered_json entry{{"table_friction", corner.first}, {"sensor_friction", corner.second},
-                                 {"run", result["run"]}, {"realism", result["realism"]},
+    nlohmann::ordered_json entry{{"table_friction", corner.first},
+                                 {"sensor_friction", corner.second},
+                                 {"run", result["run"]},
+                                 {"realism", result["realism"]},
                                  {"rows", nlohmann::ordered_json::array()}};
     for (nlohmann::ordered_json row : result["rows"]) {
       const int successes = row["successes"].get<int>();
@@ -51,10 +53,9 @@ int run_friction_sweep(const ExperimentOptions& options) {
       row["trials"] = o.trials;
       row["meets_acceptance"] = meets;
       cells.push_back({fmt::format("{}", corner.first), fmt::format("{}", corner.second),
-                       row["object"].get<std::string>(),
-                       row["method"].get<std::string>(), fmt::format("{}/{}", successes, o.trials),
-                       mean_text(row["x_mm"]),
-                       mean_text(row["y_mm"]), mean_text(row["theta_deg"]), meets ? "yes" : "no",
+                       row["object"].get<std::string>(), row["method"].get<std::string>(),
+                       fmt::format("{}/{}", successes, o.trials), mean_text(row["x_mm"]), mean_text(row["y_mm"]),
+                       mean_text(row["theta_deg"]), meets ? "yes" : "no",
                        result["run"].is_null() ? "-" : fmt::format("{}", result["run"].get<std::int64_t>())});
       entry["rows"].push_back(std::move(row));
     }
@@ -66,9 +67,10 @@ int run_friction_sweep(const ExperimentOptions& options) {
     fmt::print("{}\n", out.dump());
     return 0;
   }
-  fmt::print("Friction sweep: {} trials per object, method and corner (object-table x sensor friction); "
-             "acceptance: >= 95 % success, mean |x|, |y| <= 3 mm, |θ| <= 2.5°\n{}",
-             o.trials, db::layout_columns(cells));
+  fmt::print(
+      "Friction sweep: {} trials per object, method and corner (object-table x sensor friction); "
+      "acceptance: >= 95 % success, mean |x|, |y| <= 3 mm, |θ| <= 2.5°\n{}",
+      o.trials, db::layout_columns(cells));
   fmt::print("{} of {} rows meet the acceptance; {:.1f} s wall\n", cells.size() - 1 - static_cast<std::size_t>(failing),
              cells.size() - 1, wall_s);
   return 0;

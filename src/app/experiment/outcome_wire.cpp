@@ -33,41 +33,36 @@ void fields(Io& io, R& r) {
   io(r.x_mm, r.y_mm, r.theta_deg);
 }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, db::TrialInfo>
+requires std::same_as<std::remove_const_t<R>, db::TrialInfo>
 void fields(Io& io, R& r) {
-  io(r.trial_index, r.method, r.object, r.position_index, r.orientation_index, r.seed, r.outline_mm, r.initial, r.target);
+  io(r.trial_index, r.method, r.object, r.position_index, r.orientation_index, r.seed, r.outline_mm, r.initial,
+     r.target);
 }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, db::TrialResult>
+requires std::same_as<std::remove_const_t<R>, db::TrialResult>
 void fields(Io& io, R& r) {
   io(r.final_pose, r.error_x_mm, r.error_y_mm, r.error_theta_deg, r.status, r.reason, r.sim_time_s, r.wall_time_s,
      r.ticks, r.pushes);
 }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, db::TransitionRow>
-void fields(Io& io, R& r) {
-  io(r.time_s, r.uid, r.path, r.type, r.previous, r.current);
-}
+requires std::same_as<std::remove_const_t<R>, db::TransitionRow>
+void fields(Io& io, R& r) { io(r.time_s, r.uid, r.path, r.type, r.previous, r.current); }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, db::SkillEvent>
-void fields(Io& io, R& r) {
-  io(r.path, r.skill, r.stage, r.start_time_s, r.end_time_s, r.result, r.details);
-}
+requires std::same_as<std::remove_const_t<R>, db::SkillEvent>
+void fields(Io& io, R& r) { io(r.path, r.skill, r.stage, r.start_time_s, r.end_time_s, r.result, r.details); }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, db::Localisation>
+requires std::same_as<std::remove_const_t<R>, db::Localisation>
 void fields(Io& io, R& r) {
   io(r.time_s, r.kind, r.estimate_x_mm, r.estimate_y_mm, r.estimate_theta_deg, r.truth, r.error_theta_deg);
 }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, db::Sample>
+requires std::same_as<std::remove_const_t<R>, db::Sample>
 void fields(Io& io, R& r) {
   io(r.time_s, r.ee_x_mm, r.ee_y_mm, r.ee_z_mm, r.ee_r_deg, r.object, r.stage, r.contact_depth_mm, r.contact_angle_deg);
 }
 template <class Io, class R>
-  requires std::same_as<std::remove_const_t<R>, TrialOutcome>
-void fields(Io& io, R& r) {
-  io(r.info, r.result, r.transitions, r.skill_events, r.localisations, r.samples);
-}
+requires std::same_as<std::remove_const_t<R>, TrialOutcome>
+void fields(Io& io, R& r) { io(r.info, r.result, r.transitions, r.skill_events, r.localisations, r.samples); }
 
 class Writer {
  public:

@@ -47,7 +47,15 @@ const Table3Paper kTable3[] = {
     {"hexagon", true, {6.4, 3.8}, {3.1, 1.0}, 0.0001, {4.9, 3.6}, {2.2, 0.8}, 0.0004, std::pair{2.8, 1.0}},
     {"octagon", true, {7.1, 3.5}, {5.2, 2.0}, 0.0152, {6.8, 3.0}, {4.7, 1.5}, 0.0018, std::pair{3.3, 1.2}},
     {"apple", false, {4.8, 3.3}, {2.9, 1.5}, 0.0076, {7.7, 4.2}, {4.0, 1.5}, 0.0001, std::nullopt},
-    {"can", false, {10.0, 4.5}, {3.1, 1.4}, kBelowSmallestP, {8.7, 4.3}, {3.2, 1.1}, kBelowSmallestP, std::pair{2.8, 1.5}},
+    {"can",
+     false,
+     {10.0, 4.5},
+     {3.1, 1.4},
+     kBelowSmallestP,
+     {8.7, 4.3},
+     {3.2, 1.1},
+     kBelowSmallestP,
+     std::pair{2.8, 1.5}},
     {"glass_jar", false, {5.1, 2.7}, {3.5, 1.4}, 0.0074, {6.0, 2.2}, {2.0, 1.2}, kBelowSmallestP, std::pair{1.6, 1.0}},
 };
 
@@ -111,7 +119,8 @@ std::string paper_reference_note(const std::vector<std::string>& objects) {
   }
   std::string note = "paper: Deng et al., Coarse-to-fine Robotic Pushing, Tables II-III;";
   if (!simulated.empty()) note += fmt::format(" simulation rows for {};", fmt::join(simulated, ", "));
-  if (!real.empty()) note += fmt::format(" real-world rows for {} (modelled here in simulation);", fmt::join(real, ", "));
+  if (!real.empty())
+    note += fmt::format(" real-world rows for {} (modelled here in simulation);", fmt::join(real, ", "));
   if (!none.empty()) note += fmt::format(" no paper numbers for {};", fmt::join(none, ", "));
   note.back() = '\n';
   return note;

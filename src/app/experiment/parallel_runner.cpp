@@ -30,7 +30,8 @@ void wait_for_busy(std::vector<Slot>& slots) {
   }
   if (fds.empty()) throw std::logic_error("run_trials: waiting with no trial running");
   while (::poll(fds.data(), fds.size(), -1) < 0) {
-    if (errno != EINTR) throw std::runtime_error(fmt::format("waiting for the worker processes: {}", std::strerror(errno)));
+    if (errno != EINTR)
+      throw std::runtime_error(fmt::format("waiting for the worker processes: {}", std::strerror(errno)));
   }
 }
 
@@ -87,8 +88,7 @@ void run_trials(const std::vector<TrialSpec>& plan, int jobs, const TrialFunctio
       const std::size_t i = *slot.trial;
       WorkerMessage message;
       switch (slot.worker->read_available(message)) {
-        case WorkerProcess::Read::kPending:
-          break;
+        case WorkerProcess::Read::kPending: break;
         case WorkerProcess::Read::kMessage:
           if (message.ok) {
             done[i] = decode_outcome(message.payload);

@@ -51,7 +51,8 @@ OverriddenTree apply_port_overrides(const std::string& xml, const std::string& s
   if (root == nullptr) throw std::runtime_error(fmt::format("{}: no root element", source_name));
   for (tinyxml2::XMLElement* tree = root->FirstChildElement("BehaviorTree"); tree != nullptr;
        tree = tree->NextSiblingElement("BehaviorTree")) {
-    for (tinyxml2::XMLElement* child = tree->FirstChildElement(); child != nullptr; child = child->NextSiblingElement()) {
+    for (tinyxml2::XMLElement* child = tree->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
       visit(*child, factory, overrides, out.applied);
     }
   }

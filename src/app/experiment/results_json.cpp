@@ -43,8 +43,14 @@ nlohmann::ordered_json results_json(db::Database& database, std::int64_t run_id,
   if (coarse) {
     const std::vector<db::Table2Row> table = db::table2_summary(database, run_id);
     for (const std::string& object : objects) {
-      nlohmann::ordered_json row{{"object", object}, {"method", "coarse"}, {"n", 0}, {"successes", count(object, "coarse")},
-                                 {"x_mm", nullptr}, {"y_mm", nullptr}, {"theta_deg", nullptr}, {"p_x", nullptr},
+      nlohmann::ordered_json row{{"object", object},
+                                 {"method", "coarse"},
+                                 {"n", 0},
+                                 {"successes", count(object, "coarse")},
+                                 {"x_mm", nullptr},
+                                 {"y_mm", nullptr},
+                                 {"theta_deg", nullptr},
+                                 {"p_x", nullptr},
                                  {"p_y", nullptr}};
       for (const db::Table2Row& t : table) {
         if (t.object != object) continue;
@@ -63,12 +69,19 @@ nlohmann::ordered_json results_json(db::Database& database, std::int64_t run_id,
         if (t.object == object) found = &t;
       }
       for (const std::string& method : methods) {
-        nlohmann::ordered_json row{{"object", object}, {"method", method}, {"n", 0}, {"successes", count(object, method)},
-                                   {"x_mm", nullptr}, {"y_mm", nullptr}, {"theta_deg", nullptr}, {"p_x", nullptr},
+        nlohmann::ordered_json row{{"object", object},
+                                   {"method", method},
+                                   {"n", 0},
+                                   {"successes", count(object, method)},
+                                   {"x_mm", nullptr},
+                                   {"y_mm", nullptr},
+                                   {"theta_deg", nullptr},
+                                   {"p_x", nullptr},
                                    {"p_y", nullptr}};
         if (found != nullptr) {
-          const std::optional<db::MethodErrors>& e =
-              method == "single" ? found->single : method == "vision" ? found->vision : found->multi;
+          const std::optional<db::MethodErrors>& e = method == "single"   ? found->single
+                                                     : method == "vision" ? found->vision
+                                                                          : found->multi;
           if (e) {
             row["n"] = e->x_mm.n;
             row["x_mm"] = pair(e->x_mm);

@@ -161,12 +161,14 @@ int write_slurm_sweep(const ExperimentOptions& o, const std::vector<std::string>
                       const std::string& sweep_command, std::size_t plan_size) {
   std::error_code error;
   fs::create_directories(o.slurm_dir, error);
-  if (error) throw ExperimentBadInput{fmt::format("--slurm {}: cannot create the directory: {}", o.slurm_dir, error.message())};
+  if (error)
+    throw ExperimentBadInput{fmt::format("--slurm {}: cannot create the directory: {}", o.slurm_dir, error.message())};
   SlurmSweep s;
   s.dir = fs::absolute(o.slurm_dir).lexically_normal().string();
   while (s.dir.size() > 1 && s.dir.back() == '/') s.dir.pop_back();
   if (s.dir.find_first_of(" \t\n%'\"\\") != std::string::npos) {
-    throw ExperimentBadInput{fmt::format("--slurm {}: the path must not hold spaces, quotes or '%' (#SBATCH lines)", s.dir)};
+    throw ExperimentBadInput{
+        fmt::format("--slurm {}: the path must not hold spaces, quotes or '%' (#SBATCH lines)", s.dir)};
   }
   s.c2f_binary = fs::read_symlink("/proc/self/exe", error).string();
   if (error) throw ExperimentBadInput{fmt::format("--slurm: cannot find this c2f's path: {}", error.message())};
@@ -195,9 +197,10 @@ int write_slurm_sweep(const ExperimentOptions& o, const std::vector<std::string>
     if (o.json) {
       fmt::print("{}\n", report.dump());
     } else {
-      fmt::print("submit with --submit, or:\n  A=$(sbatch --parsable {0}/array.sbatch)\n"
-                 "  sbatch --dependency=afterok:$A --kill-on-invalid-dep=yes {0}/merge.sbatch\n",
-                 s.dir);
+      fmt::print(
+          "submit with --submit, or:\n  A=$(sbatch --parsable {0}/array.sbatch)\n"
+          "  sbatch --dependency=afterok:$A --kill-on-invalid-dep=yes {0}/merge.sbatch\n",
+          s.dir);
     }
     return 0;
   }
@@ -208,10 +211,12 @@ int write_slurm_sweep(const ExperimentOptions& o, const std::vector<std::string>
                                        shell_quote((dir / "array.sbatch").string())),
                            dir);
   }
-  const std::string merge_job = run_sbatch(
-      fmt::format("sbatch --parsable {}{}", array_job ? fmt::format("--dependency=afterok:{} --kill-on-invalid-dep=yes ", *array_job) : "",
-                  shell_quote((dir / "merge.sbatch").string())),
-      dir);
+  const std::string merge_job =
+      run_sbatch(fmt::format("sbatch --parsable {}{}",
+                             array_job ? fmt::format("--dependency=afterok:{} --kill-on-invalid-dep=yes ", *array_job)
+                                       : "",
+                             shell_quote((dir / "merge.sbatch").string())),
+                 dir);
   report["submitted_shards"] = todo;
   report["array_job"] = array_job ? nlohmann::ordered_json(*array_job) : nlohmann::ordered_json(nullptr);
   report["merge_job"] = merge_job;

@@ -74,7 +74,8 @@ sim::Scene fine_trial_scene(const sim::Scene& base, const TrialSpec& spec) {
   sim::Scene scene = base;
   sim::set_object_type(scene, 0, spec.object);
   const sim::NamedPose* initial = scene.find_initial_pose(spec.initial_name);
-  if (initial == nullptr) throw sim::InputError(fmt::format("{}: no <InitialPose name=\"{}\">", scene.path, spec.initial_name));
+  if (initial == nullptr)
+    throw sim::InputError(fmt::format("{}: no <InitialPose name=\"{}\">", scene.path, spec.initial_name));
   const geometry::Pose2& p = initial->pose;
   const geometry::Pose2& d = scene.perturbation;
   sim::SceneObject& o = scene.objects[0];

@@ -21,9 +21,9 @@
 namespace c2f::app::experiment {
 
 struct TrialSpec {
-  int index = 0;        ///< position in the plan; the trial_index in the database
-  std::string object;   ///< catalogue name
-  std::string method;   ///< "coarse", "single" or "multi"
+  int index = 0;              ///< position in the plan; the trial_index in the database
+  std::string object;         ///< catalogue name
+  std::string method;         ///< "coarse", "single" or "multi"
   int position_index = 0;     ///< fine: which <InitialPose>; coarse: 0
   int orientation_index = 0;  ///< fine: yaw stratum 0 (turned -) or 1 (turned +); coarse: 0
   std::string initial_name;   ///< fine: the <InitialPose> name; coarse: empty

@@ -83,7 +83,8 @@ struct SimTrial {
 
 /// What the database knows of a trial before it runs: its identity, the object's outline and
 /// initial pose (ground truth, before any step), the target.
-db::TrialInfo trial_info(const TrialSpec& spec, const sim::SimRobot& robot, const std::optional<geometry::Pose2>& target) {
+db::TrialInfo trial_info(const TrialSpec& spec, const sim::SimRobot& robot,
+                         const std::optional<geometry::Pose2>& target) {
   db::TrialInfo info;
   info.trial_index = spec.index;
   info.method = spec.method;
@@ -114,9 +115,10 @@ TrialOutcome lost_trial(const TrialSpec& spec, const sim::Scene& scene, const Tr
 void check_trial_setup(const sim::Scene& scene, const TrialSetup& setup) {
   SimTrial trial(scene, 1, setup, nullptr);
   if (setup.has_target && !trial.target(setup)) {
-    throw std::runtime_error(fmt::format("{}: no \"target\" pose \"x;y;theta\" on the blackboard (the scene's "
-                                         "<Blackboard> or --set target=...)",
-                                         setup.tree_source));
+    throw std::runtime_error(
+        fmt::format("{}: no \"target\" pose \"x;y;theta\" on the blackboard (the scene's "
+                    "<Blackboard> or --set target=...)",
+                    setup.tree_source));
   }
 }
 
@@ -136,8 +138,8 @@ TrialOutcome run_trial(const TrialSpec& spec, const sim::Scene& scene, const Tri
   ExecutorOptions options;
   options.tick_period_s = setup.tick_period_s;
   options.max_ticks = setup.max_ticks;
-  const SessionResult run =
-      trial.session.run(options, [&robot](double period_s) { robot.advance(period_s); }, std::string());
+  const SessionResult run = trial.session.run(
+      options, [&robot](double period_s) { robot.advance(period_s); }, std::string());
   recorder->close_open_skills();
 
   db::TrialResult& r = out.result;

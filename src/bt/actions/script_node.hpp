@@ -14,9 +14,7 @@ class ScriptNode : public SyncActionNode {
  public:
   ScriptNode(const std::string& name, const NodeConfig& config);
 
-  static PortsList provided_ports() {
-    return {input_port<std::string>("code", "Piece of code that can be parsed")};
-  }
+  static PortsList provided_ports() { return {input_port<std::string>("code", "Piece of code that can be parsed")}; }
 
   NodeStatus tick() override;
 

@@ -4,7 +4,8 @@
 namespace c2f::bt {
 
 ScriptNode::ScriptNode(const std::string& name, const NodeConfig& config)
-    : SyncActionNode(name, config), script_(script::Program::compile(get_input<std::string>("code")), this->config().blackboard) {}
+    : SyncActionNode(name, config),
+      script_(script::Program::compile(get_input<std::string>("code")), this->config().blackboard) {}
 
 NodeStatus ScriptNode::tick() {
   script_.evaluate();
@@ -12,7 +13,8 @@ NodeStatus ScriptNode::tick() {
 }
 
 ScriptCondition::ScriptCondition(const std::string& name, const NodeConfig& config)
-    : ConditionNode(name, config), script_(script::Program::compile(get_input<std::string>("code")), this->config().blackboard) {}
+    : ConditionNode(name, config),
+      script_(script::Program::compile(get_input<std::string>("code")), this->config().blackboard) {}
 
 NodeStatus ScriptCondition::tick() {
   return script::truthy(script_.evaluate()) ? NodeStatus::kSuccess : NodeStatus::kFailure;

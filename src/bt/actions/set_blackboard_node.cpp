@@ -22,8 +22,8 @@ NodeStatus SetBlackboardNode::tick() {
         const TypeInfo from = src->info.is_any() ? TypeInfo::of<std::string>() : src->info;
         auto converted = detail::convert_any(src->value, from, dst->info, blackboard().enums());
         if (!converted) {
-          throw BlackboardError(fmt::format("cannot copy a {} into entry '{}' of type {}", from.name(), output_key,
-                                            dst->info.name()));
+          throw BlackboardError(
+              fmt::format("cannot copy a {} into entry '{}' of type {}", from.name(), output_key, dst->info.name()));
         }
         dst->value = std::move(*converted);
         ++dst->sequence_id;

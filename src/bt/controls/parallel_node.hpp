@@ -52,7 +52,8 @@ class ParallelNode : public ControlNode {
           case NodeStatus::kIdle: throw std::logic_error(path() + ": a child returned IDLE");
         }
       }
-      if (success_count_ >= required_success || (success_threshold_ < 0 && success_count_ + skipped >= required_success)) {
+      if (success_count_ >= required_success ||
+          (success_threshold_ < 0 && success_count_ + skipped >= required_success)) {
         clear();
         reset_children();
         return NodeStatus::kSuccess;

@@ -28,9 +28,7 @@ class SequenceWithMemoryNode : public ControlNode {
       const NodeStatus s = child->execute_tick();
       switch (s) {
         case NodeStatus::kRunning: return NodeStatus::kRunning;
-        case NodeStatus::kFailure:
-          halt_children(current_);
-          return NodeStatus::kFailure;
+        case NodeStatus::kFailure: halt_children(current_); return NodeStatus::kFailure;
         case NodeStatus::kSuccess:
           ++current_;
           if (requires_wake_up() && previous == NodeStatus::kIdle && current_ < n) {

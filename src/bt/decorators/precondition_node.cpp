@@ -2,8 +2,7 @@
 
 namespace c2f::bt {
 
-PreconditionNode::PreconditionNode(const std::string& name, const NodeConfig& config)
-    : DecoratorNode(name, config) {
+PreconditionNode::PreconditionNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {
   if (!config.ports.at("if").is_key) load_script();
 }
 

@@ -3,8 +3,8 @@
 #include <optional>
 #include <string>
 
-#include "bt/decorator_node.hpp"
 #include "bt/bound_script.hpp"
+#include "bt/decorator_node.hpp"
 
 namespace c2f::bt {
 

@@ -19,7 +19,8 @@ class RepeatNode : public DecoratorNode {
   using DecoratorNode::DecoratorNode;
 
   static PortsList provided_ports() {
-    return {input_port<int>("num_cycles", "Repeat a successful child up to N times. Use -1 to create an infinite loop.")};
+    return {
+        input_port<int>("num_cycles", "Repeat a successful child up to N times. Use -1 to create an infinite loop.")};
   }
 
   NodeStatus tick() override {

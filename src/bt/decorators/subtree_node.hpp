@@ -13,8 +13,7 @@ class SubTreeNode : public DecoratorNode {
   NodeKind kind() const override { return NodeKind::kSubTree; }
 
   static PortsList provided_ports() {
-    return {input_port<bool>("_autoremap", false,
-                             "If true, all the ports with the same name will be remapped")};
+    return {input_port<bool>("_autoremap", false, "If true, all the ports with the same name will be remapped")};
   }
 
   /// The subtree's BehaviorTree ID.

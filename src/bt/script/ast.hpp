@@ -12,15 +12,35 @@ enum class NodeKind { kLiteral, kName, kUnary, kBinary, kLogical, kCompare, kTer
 
 enum class Op {
   // unary
-  kNegate, kNot, kComplement,
+  kNegate,
+  kNot,
+  kComplement,
   // binary arithmetic / string
-  kAdd, kSub, kMul, kDiv, kConcat, kBitAnd, kBitOr, kBitXor,
+  kAdd,
+  kSub,
+  kMul,
+  kDiv,
+  kConcat,
+  kBitAnd,
+  kBitOr,
+  kBitXor,
   // logical (short-circuit)
-  kAnd, kOr,
+  kAnd,
+  kOr,
   // comparison
-  kEq, kNe, kLt, kLe, kGt, kGe,
+  kEq,
+  kNe,
+  kLt,
+  kLe,
+  kGt,
+  kGe,
   // assignment
-  kCreate, kAssign, kAddAssign, kSubAssign, kMulAssign, kDivAssign,
+  kCreate,
+  kAssign,
+  kAddAssign,
+  kSubAssign,
+  kMulAssign,
+  kDivAssign,
 };
 
 /// The source spelling of an operator, for messages.

@@ -1,9 +1,9 @@
 // Evaluation of the syntax tree. Numbers: int op int stays int (falling back to double on
 // overflow), anything with a double is double, '/' is always real division (as BT.CPP, which
 // computes in double); bools count as 0/1 in arithmetic.
+#include <fmt/format.h>
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "bt/script/ast.hpp"
@@ -66,7 +66,8 @@ void require_initialized(const Value& v, const char* side, Op op, int column) {
 }
 
 [[noreturn]] void type_error(Op op, const Value& a, const Value& b, int column) {
-  throw ScriptError(fmt::format("operator '{}' cannot be applied to {} and {}", op_text(op), type_name(a), type_name(b)),
+  throw ScriptError(fmt::format("operator '{}' cannot be applied to {} and {}", op_text(op), type_name(a),
+                                type_name(b)),
                     column);
 }
 
@@ -76,7 +77,8 @@ std::int64_t bitwise_operand(const Value& v, Op op, int column) {
   if (const auto* d = std::get_if<double>(&v)) {
     if (std::trunc(*d) == *d && std::fabs(*d) < 9.2e18) return static_cast<std::int64_t>(*d);
   }
-  throw ScriptError(fmt::format("operator '{}' needs integer operands, got {} '{}'", op_text(op), type_name(v), to_string(v)),
+  throw ScriptError(fmt::format("operator '{}' needs integer operands, got {} '{}'", op_text(op), type_name(v),
+                                to_string(v)),
                     column);
 }
 
@@ -199,7 +201,8 @@ void assign(const Node& node, Environment& env, Value& value) {
   } else {
     const std::optional<Value> current = env.get_variable(node.slot, node.name);
     if (!current) {
-      throw ScriptError(fmt::format("blackboard entry '{}' does not exist; use ':=' to create it", node.name), node.column);
+      throw ScriptError(fmt::format("blackboard entry '{}' does not exist; use ':=' to create it", node.name),
+                        node.column);
     }
     eval(*node.children[0], env, value);
     if (node.op != Op::kAssign) {
@@ -251,17 +254,13 @@ bool compare_chain(const Node& node, Environment& env) {
 // Evaluates `node` into `out` (which the caller owns: no temporary Value per node).
 void eval(const Node& node, Environment& env, Value& out) {
   switch (node.kind) {
-    case NodeKind::kLiteral:
-      out = node.literal;
-      return;
+    case NodeKind::kLiteral: out = node.literal; return;
     case NodeKind::kName:
       if (!env.resolve(node.slot, node.name, out)) {
         throw ScriptError(fmt::format("unknown variable '{}'", node.name), node.column);
       }
       return;
-    case NodeKind::kUnary:
-      out = unary(node.op, operand(*node.children[0], env, out), node.column);
-      return;
+    case NodeKind::kUnary: out = unary(node.op, operand(*node.children[0], env, out), node.column); return;
     case NodeKind::kBinary: {
       Value right;
       const Value& a = operand(*node.children[0], env, out);
@@ -269,21 +268,15 @@ void eval(const Node& node, Environment& env, Value& out) {
       out = arithmetic(node.op, a, b, node.column);
       return;
     }
-    case NodeKind::kLogical:
-      logical(node, env, out);
-      return;
-    case NodeKind::kCompare:
-      out = compare_chain(node, env);
-      return;
+    case NodeKind::kLogical: logical(node, env, out); return;
+    case NodeKind::kCompare: out = compare_chain(node, env); return;
     case NodeKind::kTernary: {
       const Value& condition = operand(*node.children[0], env, out);
       if (is_empty(condition)) throw ScriptError("the condition of '?:' is not initialized", node.column);
       eval(*node.children[truthy(condition) ? 1 : 2], env, out);
       return;
     }
-    case NodeKind::kAssign:
-      assign(node, env, out);
-      return;
+    case NodeKind::kAssign: assign(node, env, out); return;
   }
 }
 

@@ -1,9 +1,9 @@
 #include "bt/script/lexer.hpp"
 
+#include <fmt/format.h>
 #include <array>
 #include <cerrno>
 #include <charconv>
-#include <fmt/format.h>
 
 #include "bt/script/script_error.hpp"
 
@@ -17,17 +17,15 @@ bool is_name_char(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= '
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 // Longest match first.
-constexpr std::array<std::string_view, 29> kSymbols = {
-    ":=", "+=", "-=", "*=", "/=", "==", "!=", "<=", ">=", "&&", "||", "..",
-    "=",  "+",  "-",  "*",  "/",  "<",  ">",  "!",  "~",  "&",  "|",  "^",
-    "?",  ":",  ";",  "(",  ")"};
+constexpr std::array<std::string_view, 29> kSymbols = {":=", "+=", "-=", "*=", "/=", "==", "!=", "<=", ">=", "&&",
+                                                       "||", "..", "=",  "+",  "-",  "*",  "/",  "<",  ">",  "!",
+                                                       "~",  "&",  "|",  "^",  "?",  ":",  ";",  "(",  ")"};
 
 Token lex_number(std::string_view code, std::size_t& i) {
   const std::size_t start = i;
   Token token{TokenKind::kNumber, {}, {}, static_cast<int>(start + 1)};
   const auto fail = [&](const std::string& what) {
-    throw ScriptError(fmt::format("{} '{}'", what, code.substr(start, i - start + 1)),
-                      static_cast<int>(start + 1));
+    throw ScriptError(fmt::format("{} '{}'", what, code.substr(start, i - start + 1)), static_cast<int>(start + 1));
   };
   if (code[i] == '0' && i + 1 < code.size() && (code[i + 1] == 'x' || code[i + 1] == 'X')) {
     i += 2;
@@ -95,8 +93,7 @@ std::vector<Token> tokenize(std::string_view code) {
       while (i < code.size() && is_name_char(code[i])) ++i;
       std::string name(code.substr(start, i - start));
       if (name == "@") throw ScriptError("'@' must be followed by a name", column);
-      const TokenKind kind =
-          name == "true" ? TokenKind::kTrue : name == "false" ? TokenKind::kFalse : TokenKind::kName;
+      const TokenKind kind = name == "true" ? TokenKind::kTrue : name == "false" ? TokenKind::kFalse : TokenKind::kName;
       tokens.push_back(Token{kind, std::move(name), {}, column});
     } else if (c == '\'' || c == '"') {
       const std::size_t close = code.find(c, i + 1);

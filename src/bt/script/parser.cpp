@@ -1,6 +1,6 @@
 // Recursive-descent parser for the grammar documented in program.hpp.
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 #include "bt/script/ast.hpp"
 #include "bt/script/lexer.hpp"
@@ -45,9 +45,7 @@ class Parser {
 
   const Token& peek() const { return tokens_[pos_]; }
   bool at_end() const { return peek().kind == TokenKind::kEnd; }
-  bool is(std::string_view symbol) const {
-    return peek().kind == TokenKind::kSymbol && peek().text == symbol;
-  }
+  bool is(std::string_view symbol) const { return peek().kind == TokenKind::kSymbol && peek().text == symbol; }
   bool accept(std::string_view symbol) {
     if (!is(symbol)) return false;
     ++pos_;
@@ -90,9 +88,9 @@ class Parser {
     DepthGuard guard(*this);
     const int start_column = peek().column;
     NodePtr lhs = ternary();
-    static constexpr std::pair<std::string_view, Op> kAssignOps[] = {
-        {":=", Op::kCreate},     {"=", Op::kAssign},      {"+=", Op::kAddAssign},
-        {"-=", Op::kSubAssign}, {"*=", Op::kMulAssign}, {"/=", Op::kDivAssign}};
+    static constexpr std::pair<std::string_view, Op> kAssignOps[] = {{":=", Op::kCreate},    {"=", Op::kAssign},
+                                                                     {"+=", Op::kAddAssign}, {"-=", Op::kSubAssign},
+                                                                     {"*=", Op::kMulAssign}, {"/=", Op::kDivAssign}};
     for (const auto& [symbol, op] : kAssignOps) {
       if (!is(symbol)) continue;
       const int op_column = peek().column;
@@ -142,8 +140,8 @@ class Parser {
 
   NodePtr compare() {
     NodePtr first = bitwise();
-    static constexpr std::pair<std::string_view, Op> kCompareOps[] = {
-        {"==", Op::kEq}, {"!=", Op::kNe}, {"<=", Op::kLe}, {">=", Op::kGe}, {"<", Op::kLt}, {">", Op::kGt}};
+    static constexpr std::pair<std::string_view, Op> kCompareOps[] = {{"==", Op::kEq}, {"!=", Op::kNe}, {"<=", Op::kLe},
+                                                                      {">=", Op::kGe}, {"<", Op::kLt},  {">", Op::kGt}};
     std::vector<NodePtr> operands;
     std::vector<Op> chain;
     int column = 0;
@@ -224,9 +222,12 @@ class Parser {
       case TokenKind::kTrue:
       case TokenKind::kFalse: {
         auto node = make(NodeKind::kLiteral, Op::kAdd, t.column, {});
-        if (t.kind == TokenKind::kNumber) node->literal = t.number;
-        else if (t.kind == TokenKind::kString) node->literal = t.text;
-        else node->literal = (t.kind == TokenKind::kTrue);
+        if (t.kind == TokenKind::kNumber)
+          node->literal = t.number;
+        else if (t.kind == TokenKind::kString)
+          node->literal = t.text;
+        else
+          node->literal = (t.kind == TokenKind::kTrue);
         ++pos_;
         return node;
       }
@@ -244,8 +245,7 @@ class Parser {
           return inner;
         }
         break;
-      case TokenKind::kEnd:
-        break;
+      case TokenKind::kEnd: break;
     }
     throw error(fmt::format("expected a value, found {}", describe(t)));
   }

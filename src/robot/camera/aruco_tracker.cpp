@@ -10,8 +10,7 @@ namespace c2f::robot::camera {
 namespace {
 
 /// Where the ray through normalised image point (xn, yn) meets the plane z_T = h.
-std::optional<Eigen::Vector3d> intersect_plane(const Eigen::Isometry3d& X_TableCamera, double xn, double yn,
-                                               double h) {
+std::optional<Eigen::Vector3d> intersect_plane(const Eigen::Isometry3d& X_TableCamera, double xn, double yn, double h) {
   const Eigen::Vector3d origin = X_TableCamera.translation();
   const Eigen::Vector3d direction = X_TableCamera.linear() * Eigen::Vector3d(xn, yn, 1.0);
   if (std::abs(direction.z()) < 1e-12) return std::nullopt;

@@ -77,8 +77,8 @@ CameraFile load_camera_file(const std::string& path, const std::string& transfor
     const cv::Mat& d = file.distortion_coefficients;
     const int n = static_cast<int>(d.total());
     if ((d.rows != 1 && d.cols != 1) || !(n == 4 || n == 5 || n == 8 || n == 12 || n == 14)) {
-      fail(path, "distortion_coefficients", fmt::format("expected 4, 5, 8, 12 or 14 coefficients in a row, got {}x{}",
-                                                        d.rows, d.cols));
+      fail(path, "distortion_coefficients",
+           fmt::format("expected 4, 5, 8, 12 or 14 coefficients in a row, got {}x{}", d.rows, d.cols));
     }
     file.distortion_coefficients = d.reshape(1, 1);
   }

@@ -37,8 +37,8 @@ cv::Mat preprocess_tactip(const cv::Mat& frame, const TactipPreprocess& params) 
     grey = roi.clone();
   }
   if (params.threshold_block_px != 0) {
-    cv::adaptiveThreshold(grey, grey, 255, cv::ADAPTIVE_THRESH_GAUSSIAN_C, cv::THRESH_BINARY,
-                          params.threshold_block_px, params.threshold_c);
+    cv::adaptiveThreshold(grey, grey, 255, cv::ADAPTIVE_THRESH_GAUSSIAN_C, cv::THRESH_BINARY, params.threshold_block_px,
+                          params.threshold_c);
   }
   cv::Mat out;
   cv::resize(grey, out, cv::Size(params.output_size_px, params.output_size_px), 0, 0, cv::INTER_AREA);

@@ -6,10 +6,7 @@ namespace c2f::robot::camera {
 
 TactipSensor::TactipSensor(std::unique_ptr<VideoSource> source, TactipPreprocess preprocess,
                            std::unique_ptr<RealToSimModel> model, TactileCalibration calibration)
-    : source_(std::move(source)),
-      preprocess_(preprocess),
-      model_(std::move(model)),
-      calibration_(calibration) {}
+    : source_(std::move(source)), preprocess_(preprocess), model_(std::move(model)), calibration_(calibration) {}
 
 cv::Mat TactipSensor::preprocessed() { return preprocess_tactip(source_->read(), preprocess_); }
 

@@ -17,8 +17,8 @@ namespace c2f::robot::camera {
 class TactipSensor {
  public:
   /// `model` may be null: then image() fails with a message saying a model is needed.
-  TactipSensor(std::unique_ptr<VideoSource> source, TactipPreprocess preprocess,
-               std::unique_ptr<RealToSimModel> model, TactileCalibration calibration);
+  TactipSensor(std::unique_ptr<VideoSource> source, TactipPreprocess preprocess, std::unique_ptr<RealToSimModel> model,
+               TactileCalibration calibration);
 
   /// The simulated-convention tactile image (CV_8UC1). Throws SensorError without a model.
   cv::Mat image();

@@ -22,7 +22,8 @@ VideoSource::VideoSource(std::string spec) : spec_(std::move(spec)) {
 cv::Mat VideoSource::read() {
   cv::Mat frame;
   if (!capture_.read(frame) || frame.empty()) {
-    throw SensorError(fmt::format("camera '{}' delivered no frame (device unplugged or end of the replay file)", spec_));
+    throw SensorError(
+        fmt::format("camera '{}' delivered no frame (device unplugged or end of the replay file)", spec_));
   }
   if (frame.depth() != CV_8U) throw SensorError(fmt::format("camera '{}' delivers non 8-bit frames", spec_));
   return frame;

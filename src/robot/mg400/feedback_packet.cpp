@@ -28,14 +28,15 @@ void write_at(std::vector<std::uint8_t>& bytes, std::size_t offset, T value) {
 
 FeedbackPacket parse_feedback(std::span<const std::uint8_t> bytes) {
   if (bytes.size() != kFeedbackPacketBytes) {
-    throw ProtocolError(fmt::format("short feedback packet: {} bytes, expected {}", bytes.size(), kFeedbackPacketBytes));
+    throw ProtocolError(
+        fmt::format("short feedback packet: {} bytes, expected {}", bytes.size(), kFeedbackPacketBytes));
   }
   namespace off = feedback_offset;
   FeedbackPacket p;
   p.message_size = read_at<std::uint16_t>(bytes, off::kMessageSize);
   if (p.message_size != kFeedbackPacketBytes) {
-    throw ProtocolError(fmt::format("feedback packet MessageSize (byte 0) is {}, expected {}", p.message_size,
-                                    kFeedbackPacketBytes));
+    throw ProtocolError(
+        fmt::format("feedback packet MessageSize (byte 0) is {}, expected {}", p.message_size, kFeedbackPacketBytes));
   }
   p.test_value = read_at<std::uint64_t>(bytes, off::kTestValue);
   if (p.test_value != kFeedbackTestValue) {

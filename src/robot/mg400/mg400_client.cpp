@@ -147,7 +147,8 @@ std::string Mg400Client::send_stop(std::chrono::milliseconds timeout) {
     }
   }
   try {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     const auto budget = std::max(left, std::chrono::milliseconds(50));
     TcpConnection fresh = TcpConnection::connect(endpoint_.host, endpoint_.dashboard_port, budget);
     fresh.send_all(command, budget);

@@ -86,8 +86,9 @@ void Mg400Robot::start_up() {
         where, robot_mode_name(mode), alarm_ids_text()));
   }
   if (mode == static_cast<long long>(RobotModeValue::kRunning)) {
-    throw std::runtime_error(fmt::format(
-        "MG400 at {}: the arm is already moving (mode 7): another program or DobotStudio is running it", where));
+    throw std::runtime_error(
+        fmt::format("MG400 at {}: the arm is already moving (mode 7): another program or DobotStudio is running it",
+                    where));
   }
   if (mode != static_cast<long long>(RobotModeValue::kDisabled)) {
     if (const std::string why = state_refusal(mode, true); !why.empty()) {
@@ -116,9 +117,10 @@ void Mg400Robot::start_up() {
       (client_.get()->*command)(index);
     } catch (const CommandError& e) {
       if (e.error_id() != -1) throw;
-      throw std::runtime_error(fmt::format("MG400 at {}: {}({}) refused (-1): {} frame {} is not calibrated in "
-                                           "DobotStudio (or the controller is not in TCP/IP mode)",
-                                           where, what, index, what, index));
+      throw std::runtime_error(
+          fmt::format("MG400 at {}: {}({}) refused (-1): {} frame {} is not calibrated in "
+                      "DobotStudio (or the controller is not in TCP/IP mode)",
+                      where, what, index, what, index));
     }
   };
   select("User", config_.user_frame, &Mg400Client::select_user);
@@ -227,9 +229,9 @@ std::string Mg400Robot::recover() {
   if (!newest_packet().enabled) {
     client_->enable_robot();
     if (!wait_for_feedback([](const FeedbackPacket& p) { return p.enabled; }, config_.recovery_timeout)) {
-      throw std::runtime_error(fmt::format(
-          "recovery step 2 (EnableRobot) failed: EnableStatus still 0 after {} ms ({})", ms,
-          robot_mode_name(static_cast<long long>(newest_packet().robot_mode))));
+      throw std::runtime_error(
+          fmt::format("recovery step 2 (EnableRobot) failed: EnableStatus still 0 after {} ms ({})", ms,
+                      robot_mode_name(static_cast<long long>(newest_packet().robot_mode))));
     }
   }
   client_->continue_queue();
@@ -290,19 +292,21 @@ CommandResult Mg400Robot::send_move(bool linear, const geometry::Pose4& target, 
   }
   w[3] = *r;
   const int ratio = speed.speed_ratio_percent;
-  const std::string command = linear ? format_movl(w[0], w[1], w[2], w[3], ratio) : format_movj(w[0], w[1], w[2], w[3], ratio);
+  const std::string command =
+      linear ? format_movl(w[0], w[1], w[2], w[3], ratio) : format_movj(w[0], w[1], w[2], w[3], ratio);
   // The guide gives no rotation speed for MovL: a turn counts as 1 mm per degree (as the fake
   // controller runs it); the deadline's margin covers the difference.
-  const double distance_m = std::max((target.position() - from.position()).norm(),
-                                     mm_to_m(std::abs(w[3] - state.tool_actual[3])));
+  const double distance_m =
+      std::max((target.position() - from.position()).norm(), mm_to_m(std::abs(w[3] - state.tool_actual[3])));
   const double nominal_s = distance_m / speed.effective_m_s;
   const auto sent = Clock::now();
   {
     // Marked before sending, so that a packet from before the command never counts as arrival.
     std::lock_guard lock(state_mutex_);
-    motion_ = Motion{target, w, sent,
-                     sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.5 * nominal_s)) +
-                         config_.move_timeout_margin};
+    motion_ =
+        Motion{target, w, sent,
+               sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.5 * nominal_s)) +
+                   config_.move_timeout_margin};
   }
   try {
     client_->motion(command);
@@ -465,8 +469,9 @@ std::string Mg400Robot::check_links() const {
     if (motion_ && Clock::now() > motion_->deadline) {
       std::string hint;
       if (sample && !sample->packet.queue_running) {
-        hint = "; the motion queue is stopped (feedback RunQueuedCmd 0): after an alarm it needs Continue "
-               "(--clear-error / --recover)";
+        hint =
+            "; the motion queue is stopped (feedback RunQueuedCmd 0): after an alarm it needs Continue "
+            "(--clear-error / --recover)";
       }
       return fmt::format("move to {} did not arrive in time (pose {}){}", describe(motion_->target),
                          sample ? describe(from_wire(sample->packet.tool_actual)) : std::string("unknown"), hint);

@@ -145,8 +145,8 @@ std::string wire_number(double value) {
 namespace {
 std::string format_move(std::string_view name, std::string_view speed_key, double x_mm, double y_mm, double z_mm,
                         double r_deg, std::optional<int> speed) {
-  std::string s = fmt::format("{}({},{},{},{}", name, wire_number(x_mm), wire_number(y_mm), wire_number(z_mm),
-                              wire_number(r_deg));
+  std::string s =
+      fmt::format("{}({},{},{},{}", name, wire_number(x_mm), wire_number(y_mm), wire_number(z_mm), wire_number(r_deg));
   if (speed) s += fmt::format(",{}={}", speed_key, *speed);
   return s + ")";
 }
@@ -163,10 +163,10 @@ std::string format_movj(double x_mm, double y_mm, double z_mm, double r_deg, std
 std::string format_speed_factor(int ratio_percent) { return fmt::format("SpeedFactor({})", ratio_percent); }
 
 std::string robot_mode_name(long long mode) {
-  static constexpr const char* kNames[] = {"ROBOT_MODE_INIT",      "ROBOT_MODE_BRAKE_OPEN", "ROBOT_MODE_POWER_STATUS",
-                                           "ROBOT_MODE_DISABLED",  "ROBOT_MODE_ENABLE",     "ROBOT_MODE_BACKDRIVE",
-                                           "ROBOT_MODE_RUNNING",   "ROBOT_MODE_RECORDING",  "ROBOT_MODE_ERROR",
-                                           "ROBOT_MODE_PAUSE",     "ROBOT_MODE_JOG"};
+  static constexpr const char* kNames[] = {"ROBOT_MODE_INIT",     "ROBOT_MODE_BRAKE_OPEN", "ROBOT_MODE_POWER_STATUS",
+                                           "ROBOT_MODE_DISABLED", "ROBOT_MODE_ENABLE",     "ROBOT_MODE_BACKDRIVE",
+                                           "ROBOT_MODE_RUNNING",  "ROBOT_MODE_RECORDING",  "ROBOT_MODE_ERROR",
+                                           "ROBOT_MODE_PAUSE",    "ROBOT_MODE_JOG"};
   if (mode >= 1 && mode <= 11) return fmt::format("{} ({})", kNames[mode - 1], mode);
   return fmt::format("unknown mode ({})", mode);
 }

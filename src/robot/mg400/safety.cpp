@@ -31,10 +31,9 @@ std::string check_range(const char* name, double value, double lo, double hi, bo
 }  // namespace
 
 std::string SafetyLimits::check_pose(const geometry::Pose4& p) const {
-  for (const std::string& why : {check_range("x", p.x_m, x_min_m, x_max_m, false),
-                                 check_range("y", p.y_m, y_min_m, y_max_m, false),
-                                 check_range("z", p.z_m, z_min_m, z_max_m, false),
-                                 check_range("r", p.r_rad, r_min_rad, r_max_rad, true)}) {
+  for (const std::string& why :
+       {check_range("x", p.x_m, x_min_m, x_max_m, false), check_range("y", p.y_m, y_min_m, y_max_m, false),
+        check_range("z", p.z_m, z_min_m, z_max_m, false), check_range("r", p.r_rad, r_min_rad, r_max_rad, true)}) {
     if (!why.empty()) return why;
   }
   const double radius = std::hypot(p.x_m, p.y_m);
@@ -48,9 +47,10 @@ std::string SafetyLimits::check_pose(const geometry::Pose4& p) const {
   }
   const double j1 = std::atan2(p.y_m, p.x_m);
   if (std::abs(j1) > j1_max_rad) {
-    return fmt::format("J1 = {:.1f} deg (the bearing atan2(y, x)) is outside the base joint's range "
-                       "(|J1| <= {:.1f} deg)",
-                       rad_to_deg(j1), rad_to_deg(j1_max_rad));
+    return fmt::format(
+        "J1 = {:.1f} deg (the bearing atan2(y, x)) is outside the base joint's range "
+        "(|J1| <= {:.1f} deg)",
+        rad_to_deg(j1), rad_to_deg(j1_max_rad));
   }
   return {};
 }

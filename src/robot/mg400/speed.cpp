@@ -16,8 +16,10 @@ LinearSpeedPlan plan_linear_speed(double requested_m_s, double full_scale_m_s, i
   plan.speed_ratio_percent = static_cast<int>(std::clamp(ratio, 1L, 100L));
   plan.effective_m_s = full_scale_m_s * plan.speed_ratio_percent / 100.0 * speed_factor_percent / 100.0;
   if (ratio > 100) {
-    plan.refusal = fmt::format("speed = {:.1f} mm/s is above the controller's full scale ({:.1f} mm/s at SpeedL=100, "
-                               "--full-speed-mm-s)", requested_mm_s, 100 * step_mm_s);
+    plan.refusal = fmt::format(
+        "speed = {:.1f} mm/s is above the controller's full scale ({:.1f} mm/s at SpeedL=100, "
+        "--full-speed-mm-s)",
+        requested_mm_s, 100 * step_mm_s);
     return plan;
   }
   const double represented_mm_s = plan.speed_ratio_percent * step_mm_s;

@@ -90,7 +90,8 @@ TcpConnection TcpConnection::connect(const std::string& host, int port, Duration
     int error = 0;
     socklen_t length = sizeof error;
     if (n < 0 || ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length) != 0 || error != 0) {
-      throw ConnectionError(fmt::format("cannot connect to {}: {}", endpoint, std::strerror(error != 0 ? error : errno)),
+      throw ConnectionError(fmt::format("cannot connect to {}: {}", endpoint,
+                                        std::strerror(error != 0 ? error : errno)),
                             false);
     }
   }
@@ -149,10 +150,11 @@ std::string TcpConnection::read_until(char delimiter, Duration timeout, std::siz
     }
     const auto left = deadline - Clock::now();
     if (left <= Duration::zero() || !wait_for(POLLIN, left)) {
-      throw ConnectionError(
-          fmt::format("{}: no reply within {} ms{}", endpoint_, to_poll_ms(timeout),
-                      pending_.empty() ? "" : fmt::format(" (got '{}' without '{}')", pending_, delimiter)),
-          true);
+      throw ConnectionError(fmt::format("{}: no reply within {} ms{}", endpoint_, to_poll_ms(timeout),
+                                        pending_.empty()
+                                            ? ""
+                                            : fmt::format(" (got '{}' without '{}')", pending_, delimiter)),
+                            true);
     }
     char chunk[1024];
     const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
