@@ -277,6 +277,48 @@ void add_merge_command(CLI::App& db_cmd, CommandContext& context) {
   });
 }
 
+/// `c2f db plot | grid | timeline`: pictures of trials.
+void add_picture_commands(CLI::App& db_cmd, CommandContext& context, const std::shared_ptr<DbOptions>& options) {
+  CLI::App* plot_cmd = add_query(db_cmd, context, options, "plot", "Picture of a trial: object, sensor path by stage",
+                                 [](db::Database& database, const DbOptions& o) {
+                                   const db::TrialRow trial = db::get_trial(database, o.trial_id);
+                                   picture("plot", o,
+                                           viz::render_trial(trial, db::trial_samples(database, trial.id), o.size_px,
+                                                             db::trial_objects(database, trial.id)));
+                                 });
+  plot_cmd->add_option("trial", options->trial_id, "Trial id")->required();
+  plot_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
+  plot_cmd->add_option("--size", options->size_px, "Picture size in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(120, 4000));
+
+  CLI::App* grid_cmd = add_query(db_cmd, context, options, "grid", "Trial pictures of a run: objects × positions",
+                                 [](db::Database& database, const DbOptions& o) {
+                                   picture("grid", o, viz::render_grid(database, *o.run_id, o.method, o.cell_px));
+                                 });
+  grid_cmd->add_option("--run", options->run_id, "The run")->required();
+  grid_cmd->add_option("--method", options->method, "Only this method (default: multi if present)");
+  grid_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
+  grid_cmd->add_option("--cell", options->cell_px, "Cell size in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(120, 1000));
+
+  CLI::App* timeline_cmd =
+      add_query(db_cmd, context, options, "timeline", "Node states of a trial over time",
+                [](db::Database& database, const DbOptions& o) {
+                  const db::TrialRow trial = db::get_trial(database, o.trial_id);
+                  const auto [title, detail] = viz::trial_title(trial);
+                  picture("timeline", o,
+                          viz::render_timeline(db::trial_transitions(database, trial.id), trial.result.sim_time_s,
+                                               o.width_px, title, detail));
+                });
+  timeline_cmd->add_option("trial", options->trial_id, "Trial id")->required();
+  timeline_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
+  timeline_cmd->add_option("--width", options->width_px, "Width in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(400, 8000));
+}
+
 }  // namespace
 
 void add_db_command(CLI::App& app, CommandContext& context) {
@@ -315,44 +357,7 @@ void add_db_command(CLI::App& app, CommandContext& context) {
   export_cmd->add_option("--btlog", options->btlog,
                          "Write the trial's tree and transitions as a Groot2 replay (.btlog)");
 
-  CLI::App* plot_cmd = add_query(*db_cmd, context, options, "plot", "Picture of a trial: object, sensor path by stage",
-                                 [](db::Database& database, const DbOptions& o) {
-                                   const db::TrialRow trial = db::get_trial(database, o.trial_id);
-                                   picture("plot", o,
-                                           viz::render_trial(trial, db::trial_samples(database, trial.id), o.size_px,
-                                                             db::trial_objects(database, trial.id)));
-                                 });
-  plot_cmd->add_option("trial", options->trial_id, "Trial id")->required();
-  plot_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
-  plot_cmd->add_option("--size", options->size_px, "Picture size in pixels")
-      ->capture_default_str()
-      ->check(CLI::Range(120, 4000));
-
-  CLI::App* grid_cmd = add_query(*db_cmd, context, options, "grid", "Trial pictures of a run: objects × positions",
-                                 [](db::Database& database, const DbOptions& o) {
-                                   picture("grid", o, viz::render_grid(database, *o.run_id, o.method, o.cell_px));
-                                 });
-  grid_cmd->add_option("--run", options->run_id, "The run")->required();
-  grid_cmd->add_option("--method", options->method, "Only this method (default: multi if present)");
-  grid_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
-  grid_cmd->add_option("--cell", options->cell_px, "Cell size in pixels")
-      ->capture_default_str()
-      ->check(CLI::Range(120, 1000));
-
-  CLI::App* timeline_cmd =
-      add_query(*db_cmd, context, options, "timeline", "Node states of a trial over time",
-                [](db::Database& database, const DbOptions& o) {
-                  const db::TrialRow trial = db::get_trial(database, o.trial_id);
-                  const auto [title, detail] = viz::trial_title(trial);
-                  picture("timeline", o,
-                          viz::render_timeline(db::trial_transitions(database, trial.id), trial.result.sim_time_s,
-                                               o.width_px, title, detail));
-                });
-  timeline_cmd->add_option("trial", options->trial_id, "Trial id")->required();
-  timeline_cmd->add_option("-o,--output", options->output, "Image file (.png, .jpg)")->required()->check(image_path());
-  timeline_cmd->add_option("--width", options->width_px, "Width in pixels")
-      ->capture_default_str()
-      ->check(CLI::Range(400, 8000));
+  add_picture_commands(*db_cmd, context, options);
 
   add_merge_command(*db_cmd, context);
 

@@ -79,45 +79,40 @@ std::string choose_backend(const RunOptions& o) {
   return backend;
 }
 
-int run_tree(const RunOptions& given) {
-  RunOptions o = given;
-  groot_port(o.monitor);  // a bad --groot port is bad input before anything runs
-  o.backend = choose_backend(given);
-  if (o.backend == "mg400") {
-    // The same checks as `c2f validate` (no scene on the real arm: the blackboard keys) before it moves.
-    std::vector<std::pair<std::string, std::string>> sets;
-    for (const std::string& s : o.sets) sets.push_back(parse_set(s));
-    if (const auto problems = task_problem_lines(o.tree_file, nullptr, sets); !problems.empty()) {
-      throw BadInput{fmt::format("{}", fmt::join(problems, "\n"))};
-    }
-  }
-  if (o.backend == "sim") {
-    return run_sim({o.tree_file,
-                    [&] {
-                      std::vector<std::pair<std::string, std::string>> v;
-                      for (const auto& s : o.sets) v.push_back(parse_set(s));
-                      return v;
-                    }(),
-                    o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file, o.monitor},
-                   o.sim);
-  }
-  if (o.backend == "mg400")
-    return run_mg400({o.tree_file,
-                      [&] {
-                        std::vector<std::pair<std::string, std::string>> v;
-                        for (const auto& s : o.sets) v.push_back(parse_set(s));
-                        return v;
-                      }(),
-                      o.json, o.verbose, o.tick_ms / 1000.0, o.max_ticks, "c2f run " + o.tree_file, o.monitor},
-                     o.mg400, o.sim);
-  if (o.backend != "none") {
-    throw BadInput{unknown_backend_message(o.backend)};
-  }
-  if (!(o.tick_ms > 0.0)) throw BadInput{fmt::format("--tick-ms {}: must be > 0", o.tick_ms)};
-  if (o.max_ticks < 0) throw BadInput{fmt::format("--max-ticks {}: must be >= 0", o.max_ticks)};
+/// The --set KEY=VALUE pairs, in order (a malformed one throws BadInput).
+std::vector<std::pair<std::string, std::string>> parsed_sets(const RunOptions& o) {
   std::vector<std::pair<std::string, std::string>> sets;
   for (const std::string& s : o.sets) sets.push_back(parse_set(s));
+  return sets;
+}
 
+/// The report of a run without a robot: the status and tick count, with --json the transitions.
+void print_no_robot_result(const RunOptions& o, const ExecutionResult& result, const TransitionRecorder& recorder) {
+  const std::string status(bt::to_string(result.status));
+  if (o.json) {
+    nlohmann::ordered_json out;
+    out["status"] = status;
+    out["ticks"] = result.ticks;
+    nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
+    for (const bt::Transition& t : recorder.transitions()) {
+      transitions.push_back(
+          {t.time_s, t.path, std::string(bt::to_string(t.previous)), std::string(bt::to_string(t.current))});
+    }
+    out["transitions"] = std::move(transitions);
+    fmt::print("{}\n", out.dump());
+  } else if (result.hit_tick_limit) {
+    fmt::print("{}: still RUNNING after {} ticks (--max-ticks), halted at {:.3f} s\n", status, result.ticks,
+               result.end_time_s);
+  } else {
+    fmt::print("{} after {} ticks ({:.3f} s)\n", status, result.ticks, result.end_time_s);
+  }
+}
+
+/// `--backend none`: ticks the tree on a manual clock with the built-in nodes' effects only.
+int run_without_robot(const RunOptions& o) {
+  if (!(o.tick_ms > 0.0)) throw BadInput{fmt::format("--tick-ms {}: must be > 0", o.tick_ms)};
+  if (o.max_ticks < 0) throw BadInput{fmt::format("--max-ticks {}: must be >= 0", o.max_ticks)};
+  const auto sets = parsed_sets(o);
   auto clock = std::make_shared<bt::ManualClock>();
   const auto factory = make_node_factory(clock);
   bt::Tree tree = [&] {
@@ -134,7 +129,6 @@ int run_tree(const RunOptions& given) {
       throw BadInput{fmt::format("--set {}={}: {}", key, value, e.what())};
     }
   }
-
   auto recorder = std::make_shared<TransitionRecorder>();
   if (o.json) tree.add_observer(recorder);
   if (o.verbose) tree.add_observer(std::make_shared<bt::ConsoleLogger>(o.json ? stderr : stdout));
@@ -150,26 +144,27 @@ int run_tree(const RunOptions& given) {
   } catch (const std::exception& e) {
     throw BadInput{fmt::format("{}: error while ticking: {}", o.tree_file, e.what())};
   }
-
-  const std::string status(bt::to_string(result.status));
-  if (o.json) {
-    nlohmann::ordered_json out;
-    out["status"] = status;
-    out["ticks"] = result.ticks;
-    nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
-    for (const bt::Transition& t : recorder->transitions()) {
-      transitions.push_back(
-          {t.time_s, t.path, std::string(bt::to_string(t.previous)), std::string(bt::to_string(t.current))});
-    }
-    out["transitions"] = std::move(transitions);
-    fmt::print("{}\n", out.dump());
-  } else if (result.hit_tick_limit) {
-    fmt::print("{}: still RUNNING after {} ticks (--max-ticks), halted at {:.3f} s\n", status, result.ticks,
-               result.end_time_s);
-  } else {
-    fmt::print("{} after {} ticks ({:.3f} s)\n", status, result.ticks, result.end_time_s);
-  }
+  print_no_robot_result(o, result, *recorder);
   return result.status == bt::NodeStatus::kSuccess ? kExitSuccess : kExitTaskFailed;
+}
+
+int run_tree(const RunOptions& given) {
+  RunOptions o = given;
+  groot_port(o.monitor);  // a bad --groot port is bad input before anything runs
+  o.backend = choose_backend(given);
+  if (o.backend == "mg400") {
+    // The same checks as `c2f validate` (no scene on the real arm: the blackboard keys) before it moves.
+    if (const auto problems = task_problem_lines(o.tree_file, nullptr, parsed_sets(o)); !problems.empty()) {
+      throw BadInput{fmt::format("{}", fmt::join(problems, "\n"))};
+    }
+  }
+  if (o.backend == "sim" || o.backend == "mg400") {
+    const RunRequest request{o.tree_file, parsed_sets(o),           o.json,   o.verbose, o.tick_ms / 1000.0,
+                             o.max_ticks, "c2f run " + o.tree_file, o.monitor};
+    return o.backend == "sim" ? run_sim(request, o.sim) : run_mg400(request, o.mg400, o.sim);
+  }
+  if (o.backend != "none") throw BadInput{unknown_backend_message(o.backend)};
+  return run_without_robot(o);
 }
 
 }  // namespace

@@ -188,6 +188,38 @@ std::string find_data_file(const std::string& relative) {
   return relative;
 }
 
+namespace {
+
+/// What a finished run reports: the times, the status and its reason, each object's metrics.
+SimTrialReport make_sim_report(sim::SimRobot& robot, const sim::Scene& scene, bt::Tree& tree,
+                               const SimRecorder& recorder, TrialSession& session, const SessionResult& run,
+                               const std::string& realism, double wall_time_s) {
+  SimTrialReport report;
+  report.wall_time_s = wall_time_s;
+  report.sim_time_s = robot.now_s();
+  report.ticks = run.execution.ticks;
+  report.realism = realism;
+  report.reason = trial_reason(run.error, robot.fault(), run.execution, session.context().last_failure);
+  report.status = trial_status(run.execution, run.error, robot.fault());
+  report.metrics = final_metrics(robot, scene, *tree.root_blackboard());
+  for (std::size_t i = 0; i < report.metrics.size(); ++i) report.moved_by.push_back(recorder.moved_by(i));
+  return report;
+}
+
+/// The outcome's picture: held for a second at the end of the video (then closed) and written
+/// to --plot (when given).
+void write_final_pictures(sim::VideoRecorder* video, const std::string& plot_file, const cv::Mat& last) {
+  if (video) {
+    for (int i = 0; i < 25; ++i) video->write(last);
+    video->close();
+  }
+  if (!plot_file.empty() && !cv::imwrite(plot_file, last)) {
+    throw SimBadInput{fmt::format("--plot {}: cannot write the image", plot_file)};
+  }
+}
+
+}  // namespace
+
 int run_sim(const RunRequest& req, const SimRunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const sim::Scene scene = load_run_scene(req, o);
@@ -236,30 +268,14 @@ int run_sim(const RunRequest& req, const SimRunOptions& o) {
       },
       req.tree_file, &req.monitor);
 
-  SimTrialReport report;
-  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  report.sim_time_s = robot.now_s();
-  report.ticks = run.execution.ticks;
-  report.realism = realism;
-  report.reason = trial_reason(run.error, robot.fault(), run.execution, session.context().last_failure);
-  report.status = trial_status(run.execution, run.error, robot.fault());
-  report.metrics = final_metrics(robot, scene, *tree.root_blackboard());
-  for (std::size_t i = 0; i < report.metrics.size(); ++i) report.moved_by.push_back(recorder.moved_by(i));
-
+  const SimTrialReport report =
+      make_sim_report(robot, scene, tree, recorder, session, run, realism,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   std::vector<std::optional<geometry::Pose2>> final_targets;
   for (const ObjectMetrics& m : report.metrics) final_targets.push_back(m.target);
-  const auto final_picture = [&] {
-    return render_picture(robot, recorder.trail(), final_targets,
-                          final_caption(label, status_word(report.status), report.reason));
-  };
-  if (video) {
-    const cv::Mat last = final_picture();
-    for (int i = 0; i < 25; ++i) video->write(last);  // the outcome held for a second
-    video->close();
-  }
-  if (!o.plot_file.empty() && !cv::imwrite(o.plot_file, final_picture())) {
-    throw SimBadInput{fmt::format("--plot {}: cannot write the image", o.plot_file)};
-  }
+  write_final_pictures(video.get(), o.plot_file,
+                       render_picture(robot, recorder.trail(), final_targets,
+                                      final_caption(label, status_word(report.status), report.reason)));
   if (log) log_sim_result(*log, report, robot, initial_poses, recorder);
   if (req.json) {
     print_sim_json(report);

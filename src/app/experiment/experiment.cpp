@@ -377,6 +377,30 @@ void print_plan(const ExperimentOptions& o, const sim::Scene& scene, std::size_t
   std::fflush(stdout);
 }
 
+/// --no-db: a scratch database file (SQLite's :memory: cannot use WAL), removed with its WAL
+/// files when the run ends.
+struct ScratchDatabase {
+  std::filesystem::path path;
+  ScratchDatabase() = default;
+  ScratchDatabase(const ScratchDatabase&) = delete;
+  ScratchDatabase& operator=(const ScratchDatabase&) = delete;
+  ~ScratchDatabase() {
+    if (path.empty()) return;
+    std::error_code ignored;
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
+  }
+};
+
+/// The trials of `plan` not in `done` (a resumed run's), at most `max_trials` of them (0: all).
+std::vector<TrialSpec> trials_to_run(const std::vector<TrialSpec>& plan, const std::set<int>& done, int max_trials) {
+  std::vector<TrialSpec> todo;
+  for (const TrialSpec& t : plan) {
+    if (!done.contains(t.index)) todo.push_back(t);
+  }
+  if (max_trials > 0 && static_cast<int>(todo.size()) > max_trials) todo.resize(static_cast<std::size_t>(max_trials));
+  return todo;
+}
+
 }  // namespace
 
 int run_experiment(const ExperimentOptions& options) {
@@ -401,15 +425,7 @@ int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* jso
   const std::string sweep_command = canonical_command(o);
   if (!o.slurm_dir.empty()) return write_slurm_sweep(o, experiment_arguments(o), sweep_command, full_plan.size());
   const std::string command = shard ? fmt::format("{} --shard {}", sweep_command, to_string(*shard)) : sweep_command;
-  // --no-db: a scratch database file (SQLite's :memory: cannot use WAL), removed at the end.
-  struct Scratch {
-    std::filesystem::path path;
-    ~Scratch() {
-      if (path.empty()) return;
-      std::error_code ignored;
-      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
-    }
-  } scratch;
+  ScratchDatabase scratch;
   if (o.no_db) {
     scratch.path = std::filesystem::temp_directory_path() / fmt::format("c2f-experiment-{}-{}.db", ::getpid(), o.seed);
   }
@@ -439,12 +455,7 @@ int run_experiment(const ExperimentOptions& options, nlohmann::ordered_json* jso
     throw ExperimentBadInput{fmt::format("--db {}: {}", o.db_file, e.what())};
   }
 
-  std::vector<TrialSpec> todo;
-  for (const TrialSpec& t : plan) {
-    if (!done.contains(t.index)) todo.push_back(t);
-  }
-  if (o.max_trials > 0 && static_cast<int>(todo.size()) > o.max_trials)
-    todo.resize(static_cast<std::size_t>(o.max_trials));
+  const std::vector<TrialSpec> todo = trials_to_run(plan, done, o.max_trials);
 
   const char* label = o.protocol == Protocol::kCoarse ? "coarse" : "fine";
   if (!o.json) print_plan(o, scene, plan.size(), full_plan.size(), shard, resumed ? logger->run_id() : 0, done.size());
