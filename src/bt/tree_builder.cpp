@@ -272,7 +272,7 @@ void TreeBuilder::bind_ports(NodeConfig& config, const NodeManifest& manifest, c
           }
           throw LoadError(origin->second.file, origin->second.line,
                           fmt::format("{}: bad value '{}' for {} port '{}' ({}) at {}:{}: {}", origin->second.label,
-                                      *literal, label, port, info.type.name(&enums), scope.file->display_name,
+                                      *literal, label(), port, info.type.name(&enums), scope.file->display_name,
                                       e->GetLineNum(), why));
         }
         fail(scope, e,

@@ -1,7 +1,8 @@
 # Running the c2f binary from a test (also used by tests/groot).
 add_library(c2f_cli_test_util STATIC cli_test_util.cpp)
 target_include_directories(c2f_cli_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(c2f_cli_test_util PUBLIC GTest::gtest PRIVATE c2f_warnings)
+target_compile_definitions(c2f_cli_test_util PRIVATE C2F_BINARY="$<TARGET_FILE:c2f>")
+target_link_libraries(c2f_cli_test_util PRIVATE c2f_warnings)
 
 # End-to-end tests of the c2f binary.
 add_executable(app_test validate_test.cpp run_test.cpp nodes_test.cpp help_test.cpp
