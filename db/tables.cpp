@@ -158,6 +158,20 @@ std::string format_table2(const std::vector<Table2Row>& rows, const std::vector<
 namespace {
 /// Table III with the vision-only column: per error, single, vision-only, multi, then p single
 /// vs multi and p vision vs multi.
+/// Appends each object's row, followed by its reference row (labelled `reference_label`) when
+/// `reference` has that object.
+template <typename RowCells>
+void append_object_rows(std::vector<std::vector<std::string>>& cells, const std::vector<Table3Row>& rows,
+                        const std::vector<Table3Row>* reference, std::string_view reference_label,
+                        const RowCells& row_cells) {
+  for (const Table3Row& row : rows) {
+    cells.push_back(row_cells(row.object, row));
+    if (const Table3Row* other = find_object(reference, row.object)) {
+      cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
+    }
+  }
+}
+
 std::string format_table3_with_vision(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference,
                                       std::string_view reference_label, bool one_sided) {
   const auto count = [](const std::optional<MethodErrors>& e) { return e ? e->x_mm.n : 0; };
@@ -189,12 +203,7 @@ std::string format_table3_with_vision(const std::vector<Table3Row>& rows, const 
                                               {"Object", "n (s/v/m)", "Single-stage", "Vision-only", "Multi-stage",
                                                "p (s/m)", "p (v/m)", "Single-stage", "Vision-only", "Multi-stage",
                                                "p (s/m)", "p (v/m)", "Single-stage", "Vision-only", "Multi-stage"}};
-  for (const Table3Row& row : rows) {
-    cells.push_back(row_cells(row.object, row));
-    if (const Table3Row* other = find_object(reference, row.object)) {
-      cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
-    }
-  }
+  append_object_rows(cells, rows, reference, reference_label, row_cells);
   return fmt::format(
              "Table III. Mean and standard deviation of pose absolute error in the fine phase "
              "(p: Welch's t-test, {}; s/m single vs multi, v/m vision-only vs multi)\n",
@@ -205,6 +214,9 @@ std::string format_table3_with_vision(const std::vector<Table3Row>& rows, const 
 
 std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<Table3Row>* reference,
                           std::string_view reference_label, bool one_sided) {
+  if (std::any_of(rows.begin(), rows.end(), [](const Table3Row& r) { return r.vision.has_value(); })) {
+    return format_table3_with_vision(rows, reference, reference_label, one_sided);
+  }
   const auto n_text = [](const Table3Row& row) {
     return fmt::format("{}/{}", row.single ? row.single->x_mm.n : 0, row.multi ? row.multi->x_mm.n : 0);
   };
@@ -227,20 +239,12 @@ std::string format_table3(const std::vector<Table3Row>& rows, const std::vector<
                                     method_cells(row.single, theta),
                                     method_cells(row.multi, theta)};
   };
-  if (std::any_of(rows.begin(), rows.end(), [](const Table3Row& r) { return r.vision.has_value(); })) {
-    return format_table3_with_vision(rows, reference, reference_label, one_sided);
-  }
   std::vector<std::vector<std::string>> cells{{"", "", "x error (mm)", "", "", "y error (mm)", "", "", "θ (degrees)",
                                                ""},
                                               {"Object", "n (s/m)", "Single-stage", "Multi-stage", "p-value",
                                                "Single-stage", "Multi-stage", "p-value", "Single-stage",
                                                "Multi-stage"}};
-  for (const Table3Row& row : rows) {
-    cells.push_back(row_cells(row.object, row));
-    if (const Table3Row* other = find_object(reference, row.object)) {
-      cells.push_back(row_cells(fmt::format("  {}", reference_label), *other));
-    }
-  }
+  append_object_rows(cells, rows, reference, reference_label, row_cells);
   return fmt::format(
              "Table III. Mean and standard deviation of pose absolute error in the fine phase "
              "(p: Welch's t-test, {})\n",
